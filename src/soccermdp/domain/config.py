@@ -1,0 +1,150 @@
+"""Typed configuration: the field, the decision parameters and named presets.
+
+Every value is checked when the object is made, so a bad configuration fails
+at the edge with a message that names the offending key, never deep inside a
+kernel.  See ``docs/model.md`` for the choices MODEL.md leaves open.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from soccermdp.errors import InputError
+
+#: Tolerance (metres) used when a distance is compared with the kick range, so
+#: that floating-point rounding of cell centres never decides reachability.
+REACH_TOLERANCE = 1e-9
+
+#: Value iteration stops when the largest change is below this (MODEL.md).
+VALUE_TOLERANCE = 1e-9
+
+#: Largest grid accepted (cells per layer): keeps memory and time bounded.
+MAX_CELLS = 250_000
+
+
+def _finite_positive(key: str, value: float) -> float:
+    if not math.isfinite(value) or value <= 0.0:
+        raise InputError(key, f"must be a finite number > 0, got {value!r}")
+    return float(value)
+
+
+@dataclass(frozen=True, slots=True)
+class FieldSpec:
+    """Field dimensions in metres: length L (x), width W (y), goal width G."""
+
+    length: float
+    width: float
+    goal_width: float
+
+    def __post_init__(self) -> None:
+        _finite_positive("field.length", self.length)
+        _finite_positive("field.width", self.width)
+        _finite_positive("field.goal_width", self.goal_width)
+        if self.goal_width > self.width:
+            raise InputError(
+                "field.goal_width",
+                f"{self.goal_width} m is wider than the field ({self.width} m)",
+            )
+
+    @property
+    def half_length(self) -> float:
+        return 0.5 * self.length
+
+    @property
+    def half_width(self) -> float:
+        return 0.5 * self.width
+
+    def contains(self, x: float, y: float, margin: float = 0.0) -> bool:
+        """Whether (x, y) lies on the field, grown by ``margin`` on every side."""
+        return abs(x) <= self.half_length + margin and abs(y) <= self.half_width + margin
+
+
+@dataclass(frozen=True, slots=True)
+class DecisionParams:
+    """Parameters of the ball-control MDP and of the kicking/positioning decisions."""
+
+    cell: float = 0.5
+    gamma: float = 0.9
+    kicks: tuple[float, ...] = (0.75, 1.5, 2.25, 3.0)
+    angles: int = 24
+    min_reach: float = 0.0
+
+    def __post_init__(self) -> None:
+        _finite_positive("cell", self.cell)
+        if not math.isfinite(self.gamma) or not 0.0 < self.gamma < 1.0:
+            raise InputError("gamma", f"must lie in (0, 1), got {self.gamma!r}")
+        if len(self.kicks) == 0:
+            raise InputError("kicks", "the kick set is empty")
+        for i, k in enumerate(self.kicks):
+            _finite_positive(f"kicks[{i}]", k)
+        if self.angles < 1:
+            raise InputError("angles", f"must be a positive integer, got {self.angles!r}")
+        if not math.isfinite(self.min_reach) or self.min_reach < 0.0:
+            raise InputError("min_reach", f"must be a finite number >= 0, got {self.min_reach!r}")
+
+    @property
+    def r_max(self) -> float:
+        """The longest kick distance: the reach of the ball-control MDP."""
+        return max(self.kicks)
+
+
+@dataclass(frozen=True, slots=True)
+class Preset:
+    """A named league set-up: field, team size, decision defaults, robot speed."""
+
+    name: str
+    field: FieldSpec
+    robots_per_team: int
+    decision: DecisionParams = field(default_factory=DecisionParams)
+    #: Nominal walking speed (m/s); only ratios of speeds enter the decisions.
+    robot_speed: float = 0.2
+    description: str = ""
+
+
+PRESETS: dict[str, Preset] = {
+    p.name: p
+    for p in (
+        Preset(
+            "spl2009",
+            FieldSpec(6.0, 4.0, 1.4),
+            3,
+            DecisionParams(0.5, 0.9, (0.75, 1.5, 2.25, 3.0), 24, 0.0),
+            robot_speed=0.2,
+            description="RoboCup SPL 2009 (the paper's league): 6 x 4 m, goal 1.4 m, 3 robots",
+        ),
+        Preset(
+            "spl2020",
+            FieldSpec(9.0, 6.0, 1.5),
+            5,
+            DecisionParams(0.5, 0.9, (1.125, 2.25, 3.375, 4.5), 24, 0.0),
+            robot_speed=0.25,
+            description="RoboCup SPL 2020-2022: 9 x 6 m, goal 1.5 m, 5 robots",
+        ),
+        Preset(
+            "spl2023",
+            FieldSpec(9.0, 6.0, 1.5),
+            7,
+            DecisionParams(0.5, 0.9, (1.125, 2.25, 3.375, 4.5), 24, 0.0),
+            robot_speed=0.3,
+            description="RoboCup SPL since 2023: 9 x 6 m, goal 1.5 m, 7 robots",
+        ),
+        Preset(
+            "ssl-b",
+            FieldSpec(9.0, 6.0, 1.0),
+            6,
+            DecisionParams(0.5, 0.9, (1.5, 3.0, 4.5, 6.0), 24, 0.0),
+            robot_speed=2.0,
+            description="RoboCup SSL division B: 9 x 6 m, goal 1.0 m, 6 robots",
+        ),
+    )
+}
+
+
+def preset(name: str, key: str = "field") -> Preset:
+    """The preset called ``name``; an :class:`InputError` on ``key`` otherwise."""
+    try:
+        return PRESETS[name]
+    except KeyError:
+        known = ", ".join(sorted(PRESETS))
+        raise InputError(key, f"unknown field preset {name!r} (known: {known})") from None

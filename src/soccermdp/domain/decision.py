@@ -1,0 +1,76 @@
+"""One team decision from one situation: roles, the kick, every positioning target.
+
+:class:`DecisionMaker` is the typed API for callers that decide every cycle:
+it keeps the grid of its configuration and warm-starts each solve from the
+previous solution (same fixed point, fewer sweeps).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from soccermdp.domain import kernels, mdp
+from soccermdp.domain.grid import grid_for
+from soccermdp.domain.kicking import KickEvaluation, evaluate_kicks
+from soccermdp.domain.mdp import BallControlValue
+from soccermdp.domain.positioning import PositioningChoice, position, reach
+from soccermdp.domain.roles import Roles, assign_roles
+from soccermdp.domain.situation import Situation
+
+
+@dataclass(frozen=True, eq=False)
+class Decision:
+    """Everything the team decided, with the evidence for it."""
+
+    situation: Situation
+    roles: Roles
+    value: BallControlValue
+    kicks: KickEvaluation
+    positioning: dict[int, PositioningChoice]
+    #: p_own at the ball with every robot where it is now (eq. 19's weight).
+    p_now: float
+
+
+def decide(situation: Situation, start: BallControlValue | None = None) -> Decision:
+    """Solve the ball-control MDP and take every decision of MODEL.md."""
+    f, params = situation.field, situation.params
+    grid = grid_for(f, params)
+    own_xy, opp_xy = situation.own_xy, situation.opp_xy
+    value = mdp.solve(grid, own_xy, opp_xy, params.gamma, start)
+    kicks = evaluate_kicks(f, params, value, situation.ball, own_xy, opp_xy)
+    ball = kicks.ball  # clamped onto the field
+    roles = assign_roles(situation.own, ball)
+    p_now, _ = kernels.split(
+        kernels.nearest(own_xy, ball.x, ball.y), kernels.nearest(opp_xy, ball.x, ball.y)
+    )
+    positioning: dict[int, PositioningChoice] = {}
+    if roles.kicker is not None and roles.positioning:
+        kicker = roles.kicker
+        d_kick = kicker.pose.point.distance_to(ball)
+        d_opp = float(kernels.nearest(opp_xy, ball.x, ball.y))
+        kicker_speed = situation.speed_of(kicker)
+        active = [r for r in situation.own if not r.penalised]
+        for r in roles.positioning:
+            others = np.array(
+                [[o.pose.x, o.pose.y] for o in active if o is not r], dtype=np.float64
+            ).reshape(-1, 2)
+            rho = reach(d_kick, d_opp, situation.speed_of(r), kicker_speed, params.min_reach)
+            positioning[r.id] = position(
+                f, value, kicks, r.pose.point, rho, float(p_now), others, opp_xy
+            )
+    return Decision(situation, roles, value, kicks, positioning, float(p_now))
+
+
+class DecisionMaker:
+    """Decides cycle after cycle, warm-starting each solve from the last one."""
+
+    def __init__(self, warm_start: bool = True) -> None:
+        self.warm_start = warm_start
+        self._last: BallControlValue | None = None
+
+    def decide(self, situation: Situation) -> Decision:
+        d = decide(situation, self._last if self.warm_start else None)
+        self._last = d.value
+        return d

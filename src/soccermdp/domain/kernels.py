@@ -1,0 +1,344 @@
+"""Compiled numeric kernels of the decision core (numba, cached on disk).
+
+Only plain arrays and scalars cross this boundary; the typed objects live in
+the modules that call these.  Arrays of the ball-control value have shape
+``(nx, ny)``: index ``[i, j]`` is the cell whose centre is ``(xs[i], ys[j])``.
+
+The solver is value iteration exactly as MODEL.md states it (Jacobi sweeps from
+a given start, stop when the largest change is below the tolerance).  What makes
+it fast is how one sweep takes the max and the min of ``E`` over every reach
+disk: the disk is cut into one vertical span per column offset ``di`` (half
+height ``w(di)``), the spans of one source column are grown one row at a time
+(``w -> w + 1`` costs two comparisons per cell, a running extremum) and each
+span, once grown to its height, is folded into the target column ``i - di``.
+A sweep so costs ``O(nx * ny * (w_max + n_di))`` instead of the
+``O(nx * ny * disk area)`` of a footprint filter, the max and the min share the
+pass, and target columns whose every cell reaches a goal (value fixed at
++-gamma) are skipped.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+# numba's own typing of these kernels is the contract; mypy sees plain functions.
+
+_SNAP = 1e-9  # a point this close (in cells) to a centre uses that centre exactly
+
+
+@njit(cache=True, inline="always")
+def _axis(f: float, n: int) -> tuple[int, float]:
+    """Lower neighbour index and weight of fractional cell coordinate ``f``."""
+    r = round(f)
+    if abs(f - r) < _SNAP:
+        f = r
+    if f <= 0.0:
+        return 0, 0.0
+    if f >= n - 1:
+        return n - 2, 1.0
+    i0 = int(f)
+    return i0, f - i0
+
+
+@njit(cache=True, inline="always")
+def interp(v: np.ndarray, x0: float, y0: float, dx: float, dy: float, x: float, y: float) -> float:
+    """Bilinear value of layer ``v`` at (x, y), clamped to the outermost centres."""
+    nx, ny = v.shape
+    i0, tx = _axis((x - x0) / dx, nx)
+    j0, ty = _axis((y - y0) / dy, ny)
+    a = v[i0, j0] + ty * (v[i0, j0 + 1] - v[i0, j0])
+    b = v[i0 + 1, j0] + ty * (v[i0 + 1, j0 + 1] - v[i0 + 1, j0])
+    if tx == 0.0:
+        return a
+    if tx == 1.0:
+        return b
+    return a + tx * (b - a)
+
+
+@njit(cache=True, inline="always")
+def nearest(xy: np.ndarray, x: float, y: float) -> float:
+    """Distance from (x, y) to the nearest row of ``xy`` (inf when empty)."""
+    best = math.inf
+    for k in range(xy.shape[0]):
+        d = math.hypot(x - xy[k, 0], y - xy[k, 1])
+        if d < best:
+            best = d
+    return best
+
+
+@njit(cache=True, inline="always")
+def split(d: float, e: float) -> tuple[float, float]:
+    """(p_own, p_opp) from the nearest own distance d and opponent distance e."""
+    if math.isinf(d) and math.isinf(e):
+        return 0.5, 0.5
+    if math.isinf(d):
+        return 0.0, 1.0
+    if math.isinf(e):
+        return 1.0, 0.0
+    s = d + e
+    if s == 0.0:
+        return 0.5, 0.5
+    return e / s, d / s
+
+
+@njit(cache=True)
+def control_grid(
+    xs: np.ndarray, ys: np.ndarray, own: np.ndarray, opp: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """p_own and p_opp at every cell centre."""
+    nx, ny = xs.shape[0], ys.shape[0]
+    p = np.empty((nx, ny))
+    q = np.empty((nx, ny))
+    for i in range(nx):
+        for j in range(ny):
+            pi, qi = split(nearest(own, xs[i], ys[j]), nearest(opp, xs[i], ys[j]))
+            p[i, j] = pi
+            q[i, j] = qi
+    return p, q
+
+
+@njit(cache=True, fastmath={"nnan"})
+def _sweep(
+    e: np.ndarray,
+    span_di: np.ndarray,
+    span_w: np.ndarray,
+    imax_hi: int,
+    imin_lo: int,
+    hi: np.ndarray,
+    lo: np.ndarray,
+    hh: np.ndarray,
+    hl: np.ndarray,
+    fh: np.ndarray,
+    fl: np.ndarray,
+) -> None:
+    """hi/lo <- max/min of ``e`` over every cell's reach disk (centre excluded).
+
+    The max is only wanted in columns ``i < imax_hi`` and the min in columns
+    ``i >= imin_lo`` (elsewhere a goal is in reach and the value is fixed).
+    Loops run over slices with non-negative indices only, so that numba drops
+    its wrap-around checks and LLVM vectorises them; the values are never NaN,
+    hence ``fastmath={"nnan"}``: exact max/min instructions, nothing reassociated.
+    """
+    nx, ny = e.shape
+    hi[:imax_hi, :] = -math.inf
+    lo[imin_lo:, :] = math.inf
+    nspan = span_di.shape[0]
+    for src in range(nx):
+        col = e[src]
+        hh[:] = -math.inf
+        hl[:] = math.inf
+        w = 0
+        full_at = -1  # the width at which fh/fl (hollow span + centre) are valid
+        for k in range(nspan):
+            tgt = src - span_di[k]
+            want_hi = 0 <= tgt < imax_hi
+            want_lo = imin_lo <= tgt < nx
+            if not (want_hi or want_lo):
+                continue
+            while w < span_w[k]:
+                w += 1
+                m = ny - w
+                up_h = hh[w:]
+                up_l = hl[w:]
+                dn_h = hh[:m]
+                dn_l = hl[:m]
+                below = col[:m]
+                above = col[w:]
+                for j in range(m):
+                    up_h[j] = np.maximum(up_h[j], below[j])
+                    up_l[j] = np.minimum(up_l[j], below[j])
+                for j in range(m):
+                    dn_h[j] = np.maximum(dn_h[j], above[j])
+                    dn_l[j] = np.minimum(dn_l[j], above[j])
+            if span_di[k] == 0:
+                sh = hh
+                sl = hl
+            else:
+                if full_at != w:
+                    for j in range(ny):
+                        fh[j] = np.maximum(hh[j], col[j])
+                        fl[j] = np.minimum(hl[j], col[j])
+                    full_at = w
+                sh = fh
+                sl = fl
+            if want_hi:
+                row = hi[tgt]
+                for j in range(ny):
+                    row[j] = np.maximum(row[j], sh[j])
+            if want_lo:
+                row = lo[tgt]
+                for j in range(ny):
+                    row[j] = np.minimum(row[j], sl[j])
+
+
+@njit(cache=True)
+def solve(
+    p: np.ndarray,
+    q: np.ndarray,
+    goal_for: np.ndarray,
+    goal_against: np.ndarray,
+    span_di: np.ndarray,
+    span_w: np.ndarray,
+    imax_hi: int,
+    imin_lo: int,
+    gamma: float,
+    tol: float,
+    max_iter: int,
+    v0: np.ndarray,
+    v1: np.ndarray,
+) -> tuple[int, float]:
+    """Value iteration in place on (v0, v1); returns (sweeps, last largest change).
+
+    Jacobi sweeps exactly as MODEL.md states them; only the extremum over the
+    reach disks (:func:`_sweep`) is organised for speed.
+    """
+    nx, ny = p.shape
+    e = np.empty((nx, ny))
+    hi = np.empty((nx, ny))
+    lo = np.empty((nx, ny))
+    hh = np.empty(ny)
+    hl = np.empty(ny)
+    fh = np.empty(ny)
+    fl = np.empty(ny)
+    change = math.inf
+    it = 0
+    while it < max_iter:
+        it += 1
+        for i in range(nx):
+            for j in range(ny):
+                e[i, j] = p[i, j] * v0[i, j] + q[i, j] * v1[i, j]
+        _sweep(e, span_di, span_w, imax_hi, imin_lo, hi, lo, hh, hl, fh, fl)
+        change = 0.0
+        for i in range(nx):
+            for j in range(ny):
+                n0 = gamma if goal_for[i, j] else gamma * hi[i, j]
+                n1 = -gamma if goal_against[i, j] else gamma * lo[i, j]
+                d0 = abs(n0 - v0[i, j])
+                d1 = abs(n1 - v1[i, j])
+                if d0 > change:
+                    change = d0
+                if d1 > change:
+                    change = d1
+                v0[i, j] = n0
+                v1[i, j] = n1
+        if change < tol:
+            break
+    return it, change
+
+
+@njit(cache=True)
+def kick_values(
+    bx: float,
+    by: float,
+    dists: np.ndarray,
+    thetas: np.ndarray,
+    half_length: float,
+    half_width: float,
+    half_goal: float,
+    v0: np.ndarray,
+    v1: np.ndarray,
+    x0: float,
+    y0: float,
+    dx: float,
+    dy: float,
+    own: np.ndarray,
+    opp: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Targets, Q of our kick, Q of the opponents' kick, and the outcome code.
+
+    Kick ``k = a * len(dists) + s`` has angle ``thetas[a]`` and distance
+    ``dists[s]``.  Outcome: 1 goal for, -1 goal against, 2 out, 0 in the field.
+    """
+    na, ns = thetas.shape[0], dists.shape[0]
+    n = na * ns
+    tgt = np.empty((n, 2))
+    q_us = np.empty(n)
+    q_them = np.empty(n)
+    kind = np.empty(n, np.int64)
+    for a in range(na):
+        c = math.cos(thetas[a])
+        s = math.sin(thetas[a])
+        for si in range(ns):
+            k = a * ns + si
+            tx = bx + dists[si] * c
+            ty = by + dists[si] * s
+            tgt[k, 0] = tx
+            tgt[k, 1] = ty
+            ddx = tx - bx
+            ddy = ty - by
+            if tx >= half_length:
+                t = (half_length - bx) / ddx if ddx != 0.0 else 0.0
+                if abs(by + t * ddy) <= half_goal:
+                    q_us[k] = 1.0
+                    q_them[k] = 1.0
+                    kind[k] = 1
+                    continue
+            if tx <= -half_length:
+                t = (-half_length - bx) / ddx if ddx != 0.0 else 0.0
+                if abs(by + t * ddy) <= half_goal:
+                    q_us[k] = -1.0
+                    q_them[k] = -1.0
+                    kind[k] = -1
+                    continue
+            if abs(tx) > half_length or abs(ty) > half_width:
+                t = 1.0
+                if tx > half_length:
+                    t = min(t, (half_length - bx) / ddx)
+                elif tx < -half_length:
+                    t = min(t, (-half_length - bx) / ddx)
+                if ty > half_width:
+                    t = min(t, (half_width - by) / ddy)
+                elif ty < -half_width:
+                    t = min(t, (-half_width - by) / ddy)
+                qx = min(max(bx + t * ddx, -half_length), half_length)
+                qy = min(max(by + t * ddy, -half_width), half_width)
+                q_us[k] = interp(v1, x0, y0, dx, dy, qx, qy)
+                q_them[k] = interp(v0, x0, y0, dx, dy, qx, qy)
+                kind[k] = 2
+                continue
+            po, pq = split(nearest(own, tx, ty), nearest(opp, tx, ty))
+            ev = po * interp(v0, x0, y0, dx, dy, tx, ty) + pq * interp(v1, x0, y0, dx, dy, tx, ty)
+            q_us[k] = ev
+            q_them[k] = ev
+            kind[k] = 0
+    return tgt, q_us, q_them, kind
+
+
+@njit(cache=True)
+def positioning_values(
+    cand: np.ndarray,
+    p_now: float,
+    targets: np.ndarray,
+    fixed: np.ndarray,
+    fixed_q: np.ndarray,
+    va: np.ndarray,
+    vb: np.ndarray,
+    others: np.ndarray,
+    opp_d: np.ndarray,
+) -> np.ndarray:
+    """Q(m) of eq. 19 for every candidate row of ``cand``.
+
+    ``targets`` holds x_max and x_min.  For target t: ``fixed[t]`` says its value
+    does not depend on m (goal or out, value ``fixed_q[t]``); otherwise
+    ``va[t]``/``vb[t]`` are V(t, 0)/V(t, 1), ``others[t]`` the distance from t to
+    the nearest other own robot and ``opp_d[t]`` to the nearest opponent.
+    """
+    m = cand.shape[0]
+    out = np.empty(m)
+    for k in range(m):
+        total = 0.0
+        for t in range(2):
+            if fixed[t]:
+                ev = fixed_q[t]
+            else:
+                d = math.hypot(cand[k, 0] - targets[t, 0], cand[k, 1] - targets[t, 1])
+                if others[t] < d:
+                    d = others[t]
+                po, pq = split(d, opp_d[t])
+                ev = po * va[t] + pq * vb[t]
+            total += (p_now if t == 0 else 1.0 - p_now) * ev
+        out[k] = total
+    return out

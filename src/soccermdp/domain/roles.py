@@ -1,0 +1,62 @@
+"""Role assignment: goalie, kicker, positioning robots (MODEL.md, "Roles").
+
+Each robot runs this on its own world model; with the same beliefs every
+robot of the team reaches the same assignment, so nothing is negotiated.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum
+
+from soccermdp.domain.frame import Point
+from soccermdp.domain.situation import RobotState
+
+
+class Role(Enum):
+    GOALIE = "goalie"
+    KICKER = "kicker"
+    POSITIONING = "positioning"
+    PENALISED = "penalised"
+
+    @property
+    def letter(self) -> str:
+        """G, K, P (or X for a penalised robot), as the viewer draws them."""
+        return {"goalie": "G", "kicker": "K", "positioning": "P", "penalised": "X"}[self.value]
+
+
+@dataclass(frozen=True, slots=True)
+class Roles:
+    """Who does what; ``kicker`` is None only when no own robot is on the field."""
+
+    by_id: dict[int, Role]
+    kicker: RobotState | None
+    positioning: tuple[RobotState, ...]
+
+
+def assign_roles(own: tuple[RobotState, ...], ball: Point) -> Roles:
+    """The goalie is fixed; the field player nearest the ball kicks (ties: lowest id).
+
+    A team whose only robot on the field is its goalie lets the goalie kick.
+    """
+    by_id: dict[int, Role] = {}
+    field_players: list[RobotState] = []
+    goalie: RobotState | None = None
+    for r in own:
+        if r.penalised:
+            by_id[r.id] = Role.PENALISED
+        elif r.goalie:
+            by_id[r.id] = Role.GOALIE
+            goalie = r
+        else:
+            field_players.append(r)
+    if not field_players:
+        if goalie is None:
+            return Roles(by_id, None, ())
+        return Roles(by_id, goalie, ())
+    kicker = min(field_players, key=lambda r: (r.pose.point.distance_to(ball), r.id))
+    by_id[kicker.id] = Role.KICKER
+    positioning = tuple(r for r in field_players if r is not kicker)
+    for r in positioning:
+        by_id[r.id] = Role.POSITIONING
+    return Roles(by_id, kicker, positioning)

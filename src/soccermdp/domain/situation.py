@@ -1,0 +1,99 @@
+"""What one robot believes about the game: the input of a decision.
+
+Always in the deciding team's frame (see :mod:`soccermdp.domain.frame`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from soccermdp.domain.config import DecisionParams, FieldSpec
+from soccermdp.domain.frame import Point, Pose
+from soccermdp.errors import InputError
+
+#: Positions further than this outside the field are rejected as nonsense.
+OUTSIDE_MARGIN = 1.0
+
+
+@dataclass(frozen=True, slots=True)
+class RobotState:
+    """One robot as perceived: id, pose, and what the rules say about it."""
+
+    id: int
+    pose: Pose
+    goalie: bool = False
+    #: Penalised robots are off the field: they count for nothing.
+    penalised: bool = False
+    #: Walking speed (m/s); None means the preset's nominal speed.
+    speed: float | None = None
+
+
+@dataclass(frozen=True, eq=False)
+class Situation:
+    """The ball, both teams, the field and the decision parameters."""
+
+    field: FieldSpec
+    params: DecisionParams
+    ball: Point
+    own: tuple[RobotState, ...]
+    opp: tuple[RobotState, ...]
+    robot_speed: float = 0.2
+    _own_xy: np.ndarray = field(init=False, repr=False)
+    _opp_xy: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        _check_point("ball", self.ball.x, self.ball.y, self.field)
+        for team, robots in (("own", self.own), ("opp", self.opp)):
+            if len(robots) == 0:
+                raise InputError(team, "the team is empty")
+            seen: set[int] = set()
+            goalies = 0
+            for k, r in enumerate(robots):
+                key = f"{team}[{k}]"
+                if r.id in seen:
+                    raise InputError(f"{key}.id", f"duplicate robot id {r.id}")
+                seen.add(r.id)
+                _check_point(f"{key}.pose", r.pose.x, r.pose.y, self.field)
+                if not math.isfinite(r.pose.theta):
+                    raise InputError(f"{key}.pose", "heading must be a finite number")
+                if r.speed is not None and (not math.isfinite(r.speed) or r.speed <= 0.0):
+                    raise InputError(f"{key}.speed", f"must be a finite number > 0, got {r.speed!r}")
+                goalies += r.goalie
+            if goalies > 1:
+                raise InputError(team, f"{goalies} robots are marked goalie; a team has at most one")
+        object.__setattr__(self, "_own_xy", _active_xy(self.own))
+        object.__setattr__(self, "_opp_xy", _active_xy(self.opp))
+
+    @property
+    def own_xy(self) -> np.ndarray:
+        """(n, 2) positions of the own robots on the field (penalised left out)."""
+        return self._own_xy
+
+    @property
+    def opp_xy(self) -> np.ndarray:
+        """(n, 2) positions of the opponents on the field (penalised left out)."""
+        return self._opp_xy
+
+    def speed_of(self, robot: RobotState) -> float:
+        return self.robot_speed if robot.speed is None else robot.speed
+
+
+def _check_point(key: str, x: float, y: float, f: FieldSpec) -> None:
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise InputError(key, f"coordinates must be finite numbers, got [{x!r}, {y!r}]")
+    if not f.contains(x, y, OUTSIDE_MARGIN):
+        raise InputError(
+            key,
+            f"({x:g}, {y:g}) lies more than {OUTSIDE_MARGIN:g} m outside the "
+            f"{f.length:g} x {f.width:g} m field",
+        )
+
+
+def _active_xy(robots: tuple[RobotState, ...]) -> np.ndarray:
+    xy = np.array([[r.pose.x, r.pose.y] for r in robots if not r.penalised], dtype=np.float64)
+    xy = xy.reshape(-1, 2)
+    xy.setflags(write=False)
+    return xy

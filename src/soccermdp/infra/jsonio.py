@@ -1,0 +1,204 @@
+"""The ``decide`` JSON interface of MODEL.md: parse a situation, render a decision.
+
+Parsing is strict: a missing, mistyped, non-finite or unknown key is an
+:class:`~soccermdp.errors.InputError` that names it (``own[1].pose``), so the
+command line can print one line and exit 2.  Unknown keys are refused rather
+than ignored, because a misspelt ``gama`` silently falling back to the default
+is the kind of bug that costs a team a match.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from soccermdp.domain.config import PRESETS, DecisionParams, FieldSpec, preset
+from soccermdp.domain.decision import Decision
+from soccermdp.domain.frame import Point, Pose
+from soccermdp.domain.kicking import Kick, Outcome
+from soccermdp.domain.situation import RobotState, Situation
+from soccermdp.errors import InputError
+
+TOP_KEYS = ("field", "cell", "gamma", "kicks", "angles", "min_reach", "ball", "own", "opp")
+ROBOT_KEYS = ("id", "pose", "goalie", "penalised", "penalized", "speed")
+FIELD_KEYS = ("length", "width", "goal_width")
+MAX_ROBOTS = 32
+MAX_ANGLES = 3600
+MAX_KICKS = 64
+
+_OUTCOME_NAMES = {
+    Outcome.FIELD: "field",
+    Outcome.GOAL_FOR: "goal",
+    Outcome.GOAL_AGAINST: "own_goal",
+    Outcome.OUT: "out",
+}
+
+
+def _type_name(v: Any) -> str:
+    if v is None:
+        return "null"
+    if isinstance(v, bool):
+        return "a boolean"
+    if isinstance(v, (int, float)):
+        return "a number"
+    if isinstance(v, str):
+        return "a string"
+    if isinstance(v, list):
+        return "a list"
+    if isinstance(v, dict):
+        return "an object"
+    return type(v).__name__
+
+
+def _number(key: str, v: Any) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise InputError(key, f"expected a number, got {_type_name(v)}")
+    x = float(v)
+    if not math.isfinite(x):
+        raise InputError(key, f"expected a finite number, got {v!r}")
+    return x
+
+
+def _integer(key: str, v: Any) -> int:
+    if isinstance(v, bool) or not isinstance(v, int):
+        if isinstance(v, float) and v.is_integer():
+            return int(v)
+        got = repr(v) if isinstance(v, float) else _type_name(v)
+        raise InputError(key, f"expected an integer, got {got}")
+    return v
+
+
+def _numbers(key: str, v: Any, n: int, what: str) -> list[float]:
+    if not isinstance(v, list):
+        raise InputError(key, f"expected {what}, got {_type_name(v)}")
+    if len(v) != n:
+        raise InputError(key, f"expected {what}, got {len(v)} values")
+    return [_number(f"{key}[{k}]", x) for k, x in enumerate(v)]
+
+
+def _boolean(key: str, v: Any) -> bool:
+    if not isinstance(v, bool):
+        raise InputError(key, f"expected true or false, got {_type_name(v)}")
+    return v
+
+
+def _object(key: str, v: Any, allowed: tuple[str, ...]) -> dict[str, Any]:
+    if not isinstance(v, dict):
+        raise InputError(key, f"expected an object, got {_type_name(v)}")
+    for k in v:
+        if k not in allowed:
+            where = f"{key}.{k}" if key else str(k)
+            raise InputError(where, f"unknown key (allowed: {', '.join(allowed)})")
+    return v
+
+
+def _robot(key: str, v: Any) -> RobotState:
+    o = _object(key, v, ROBOT_KEYS)
+    if "id" not in o:
+        raise InputError(f"{key}.id", "missing")
+    if "pose" not in o:
+        raise InputError(f"{key}.pose", "missing")
+    rid = _integer(f"{key}.id", o["id"])
+    x, y, th = _numbers(f"{key}.pose", o["pose"], 3, "[x, y, theta]")
+    goalie = _boolean(f"{key}.goalie", o["goalie"]) if "goalie" in o else False
+    pen = False
+    for name in ("penalised", "penalized"):
+        if name in o:
+            pen = pen or _boolean(f"{key}.{name}", o[name])
+    speed = _number(f"{key}.speed", o["speed"]) if "speed" in o and o["speed"] is not None else None
+    return RobotState(rid, Pose(x, y, th), goalie, pen, speed)
+
+
+def _team(key: str, v: Any) -> tuple[RobotState, ...]:
+    if not isinstance(v, list):
+        raise InputError(key, f"expected a list of robots, got {_type_name(v)}")
+    if len(v) > MAX_ROBOTS:
+        raise InputError(key, f"{len(v)} robots; at most {MAX_ROBOTS} a team")
+    return tuple(_robot(f"{key}[{k}]", r) for k, r in enumerate(v))
+
+
+def parse_situation(obj: Any) -> Situation:
+    """A :class:`Situation` from the JSON object of MODEL.md's ``decide`` input."""
+    o = _object("", obj, TOP_KEYS) if isinstance(obj, dict) else None
+    if o is None:
+        raise InputError("situation", f"expected a JSON object, got {_type_name(obj)}")
+    for required in ("ball", "own", "opp"):
+        if required not in o:
+            raise InputError(required, "missing")
+    raw_field = o.get("field", "spl2009")
+    if isinstance(raw_field, str):
+        pre = preset(raw_field)
+        field = pre.field
+        defaults = pre.decision
+        speed = pre.robot_speed
+    elif isinstance(raw_field, dict):
+        fo = _object("field", raw_field, FIELD_KEYS)
+        for k in FIELD_KEYS:
+            if k not in fo:
+                raise InputError(f"field.{k}", "missing")
+        field = FieldSpec(*(_number(f"field.{k}", fo[k]) for k in FIELD_KEYS))
+        base = PRESETS["spl2009"]
+        defaults = base.decision
+        speed = base.robot_speed
+    else:
+        raise InputError("field", f"expected a preset name or an object, got {_type_name(raw_field)}")
+    cell = _number("cell", o["cell"]) if "cell" in o else defaults.cell
+    gamma = _number("gamma", o["gamma"]) if "gamma" in o else defaults.gamma
+    if "kicks" in o:
+        raw = o["kicks"]
+        if not isinstance(raw, list):
+            raise InputError("kicks", f"expected a list of distances, got {_type_name(raw)}")
+        if len(raw) > MAX_KICKS:
+            raise InputError("kicks", f"{len(raw)} kicks; at most {MAX_KICKS}")
+        kicks = tuple(_number(f"kicks[{k}]", x) for k, x in enumerate(raw))
+    else:
+        kicks = defaults.kicks
+    angles = _integer("angles", o["angles"]) if "angles" in o else defaults.angles
+    if angles > MAX_ANGLES:
+        raise InputError("angles", f"{angles} directions; at most {MAX_ANGLES}")
+    min_reach = _number("min_reach", o["min_reach"]) if "min_reach" in o else defaults.min_reach
+    params = DecisionParams(cell, gamma, kicks, angles, min_reach)
+    bx, by = _numbers("ball", o["ball"], 2, "[x, y]")
+    return Situation(field, params, Point(bx, by), _team("own", o["own"]), _team("opp", o["opp"]), speed)
+
+
+def _kick_json(k: Kick) -> dict[str, Any]:
+    return {
+        "angle": k.angle,
+        "distance": k.distance,
+        "target": [k.target.x, k.target.y],
+        "q": k.q,
+        "outcome": _OUTCOME_NAMES[k.outcome],
+    }
+
+
+def decision_to_json(d: Decision) -> dict[str, Any]:
+    """The ``decide`` output of MODEL.md (plain lists and numbers only)."""
+    ev = d.kicks
+    n = ev.targets.shape[0]
+    g = d.value.grid
+    return {
+        "roles": {str(rid): role.value for rid, role in d.roles.by_id.items()},
+        "kicker": d.roles.kicker.id if d.roles.kicker is not None else None,
+        "kick": _kick_json(ev.best_kick),
+        "kicks": [_kick_json(ev.kick(k)) for k in range(n)],
+        "opponent_kick": _kick_json(ev.opponent_kick),
+        "positioning": {
+            str(rid): {
+                "target": [c.target.x, c.target.y],
+                "q": c.q,
+                "mode": c.mode,
+                "reach": c.reach,
+            }
+            for rid, c in d.positioning.items()
+        },
+        "p_now": d.p_now,
+        "value": {
+            "x": g.xs.tolist(),
+            "y": g.ys.tolist(),
+            "own": d.value.own.tolist(),
+            "opp": d.value.opp.tolist(),
+        },
+        "iterations": d.value.iterations,
+        "residual": d.value.residual,
+    }
