@@ -8,7 +8,8 @@ kernel.  See ``docs/model.md`` for the choices MODEL.md leaves open.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from dataclasses import field as dc_field
 
 from soccermdp.errors import InputError
 
@@ -96,7 +97,7 @@ class Preset:
     name: str
     field: FieldSpec
     robots_per_team: int
-    decision: DecisionParams = field(default_factory=DecisionParams)
+    decision: DecisionParams = dc_field(default_factory=DecisionParams)
     #: Nominal walking speed (m/s); only ratios of speeds enter the decisions.
     robot_speed: float = 0.2
     description: str = ""

@@ -51,7 +51,8 @@ class Grid:
 def _goal_distance(xs: np.ndarray, ys: np.ndarray, gx: float, half_goal: float) -> np.ndarray:
     """Distance from every cell centre to the goal mouth segment x = gx, |y| <= G/2."""
     cy = np.clip(ys, -half_goal, half_goal)
-    return np.hypot(xs[:, None] - gx, ys[None, :] - cy[None, :])
+    out: np.ndarray = np.hypot(xs[:, None] - gx, ys[None, :] - cy[None, :])
+    return out
 
 
 def _spans(nx: int, ny: int, dx: float, dy: float, r: float) -> tuple[np.ndarray, np.ndarray]:

@@ -52,10 +52,10 @@ def interp(v: np.ndarray, x0: float, y0: float, dx: float, dy: float, x: float, 
     a = v[i0, j0] + ty * (v[i0, j0 + 1] - v[i0, j0])
     b = v[i0 + 1, j0] + ty * (v[i0 + 1, j0 + 1] - v[i0 + 1, j0])
     if tx == 0.0:
-        return a
+        return float(a)
     if tx == 1.0:
-        return b
-    return a + tx * (b - a)
+        return float(b)
+    return float(a + tx * (b - a))
 
 
 @njit(cache=True, inline="always")

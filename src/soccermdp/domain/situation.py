@@ -6,7 +6,8 @@ Always in the deciding team's frame (see :mod:`soccermdp.domain.frame`).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from dataclasses import field as dc_field
 
 import numpy as np
 
@@ -41,8 +42,8 @@ class Situation:
     own: tuple[RobotState, ...]
     opp: tuple[RobotState, ...]
     robot_speed: float = 0.2
-    _own_xy: np.ndarray = field(init=False, repr=False)
-    _opp_xy: np.ndarray = field(init=False, repr=False)
+    _own_xy: np.ndarray = dc_field(init=False, repr=False)
+    _opp_xy: np.ndarray = dc_field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         _check_point("ball", self.ball.x, self.ball.y, self.field)

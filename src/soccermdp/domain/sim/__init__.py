@@ -1,0 +1,1 @@
+"""The 2D simulator: engine, referee, noise, perception (pure, no sockets)."""

@@ -1,0 +1,128 @@
+"""Value types shared by the simulator engine and the teams.
+
+The engine works in the *world frame*: the frame of
+:mod:`soccermdp.domain.frame` seen from the HOME team in the first half
+(origin at the centre spot, x along the field's length, HOME defends x < 0
+in the first half).  Everything a team sees (:class:`Perception`) and sends
+(:class:`RobotCommand`, :class:`Annotation`) is in that team's *own* frame
+(it always attacks +x); the engine converts at its edge, so team code never
+mirrors anything.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum
+
+from soccermdp.domain.frame import Point, Pose
+
+
+class Side(Enum):
+    """A team's identity for the whole match (its half changes at half time)."""
+
+    HOME = "home"
+    AWAY = "away"
+
+    @property
+    def other(self) -> Side:
+        return Side.AWAY if self is Side.HOME else Side.HOME
+
+
+class GamePhase(Enum):
+    """The SPL GameController's game states."""
+
+    INITIAL = "initial"
+    READY = "ready"  # robots walk to legal kick-off positions
+    SET = "set"  # robots stand still, the ball is placed
+    PLAYING = "playing"
+    FINISHED = "finished"
+
+
+@dataclass(frozen=True, slots=True)
+class RobotKey:
+    """Which robot: its team and its number (1 is the goalie by convention)."""
+
+    side: Side
+    number: int
+
+
+@dataclass(frozen=True, slots=True)
+class KickCommand:
+    """Kick the ball along the robot's heading so that it ideally rolls ``distance`` m.
+
+    The engine executes it only if the ball lies in front of the foot when the
+    kick starts; a kick takes time, during which the robot does not walk.
+    """
+
+    distance: float
+
+
+@dataclass(frozen=True, slots=True)
+class RobotCommand:
+    """What one robot asks of its body for the next control period.
+
+    Walk velocities are in the robot's own body frame (x forward, y left),
+    in m/s and rad/s; the engine clips them to the body's limits.
+    """
+
+    vx: float = 0.0
+    vy: float = 0.0
+    omega: float = 0.0
+    kick: KickCommand | None = None
+
+
+STAND = RobotCommand()
+
+
+@dataclass(frozen=True, slots=True)
+class SeenRobot:
+    """A robot as perceived (own team's frame)."""
+
+    number: int
+    pose: Pose
+    goalie: bool = False
+    penalised: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class Perception:
+    """One robot's world model at one instant, in its team's frame (attacking +x).
+
+    ``ball`` is None when the ball is not seen (missed detections under noise);
+    ``ball_velocity`` is then the last estimate.  ``teammates`` excludes ``me``.
+    """
+
+    time: float
+    phase: GamePhase
+    me: SeenRobot
+    teammates: tuple[SeenRobot, ...]
+    opponents: tuple[SeenRobot, ...]
+    ball: Point | None
+    ball_velocity: Point
+    #: True when our team has the kick-off (in READY / SET, and PLAYING until the ball is touched)
+    our_kickoff: bool
+    score_ours: int = 0
+    score_theirs: int = 0
+
+
+@dataclass(frozen=True, slots=True)
+class KickCandidate:
+    """One evaluated kick, for the viewer: ideal target and Q (own team's frame)."""
+
+    target: Point
+    q: float
+
+
+@dataclass(frozen=True, slots=True)
+class Annotation:
+    """Why a robot did what it did; logged and drawn by the viewer.
+
+    ``role`` is one letter: G goalie, K kicker, P positioning (X penalised).
+    """
+
+    role: str
+    kicks: tuple[KickCandidate, ...] = ()
+    chosen_kick: KickCandidate | None = None
+    opponent_kick: KickCandidate | None = None
+    positioning_target: Point | None = None
+    mode: str | None = None  # "attack" / "defend" for positioning robots
