@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from enum import Enum
+from typing import Protocol
 
 from soccermdp.domain.frame import Point, Pose
 
@@ -126,3 +127,36 @@ class Annotation:
     opponent_kick: KickCandidate | None = None
     positioning_target: Point | None = None
     mode: str | None = None  # "attack" / "defend" for positioning robots
+
+
+@dataclass(frozen=True, slots=True)
+class BodySpec:
+    """A NAO-like robot body: collision size, walking limits and the kick.
+
+    The kick zone is where the ball centre must lie, in the body frame, when a
+    kick starts: ``kick_zone_x[0] <= x <= kick_zone_x[1]`` and ``|y| <= kick_zone_y``.
+    """
+
+    radius: float = 0.12
+    max_forward: float = 0.2
+    max_backward: float = 0.1
+    max_sideways: float = 0.12
+    max_turn: float = 1.0
+    max_accel: float = 0.5
+    kick_duration: float = 0.6
+    kick_zone_x: tuple[float, float] = (0.10, 0.24)
+    kick_zone_y: float = 0.08
+
+
+#: Ball radius of the SPL ball (m).
+BALL_RADIUS = 0.0325
+
+
+class Brain(Protocol):
+    """One robot's decision making: perception in, command and annotation out.
+
+    The engine calls ``think`` once per decision period (at most 100 ms of
+    simulated time) and holds the returned command until the next call.
+    """
+
+    def think(self, perception: Perception) -> tuple[RobotCommand, Annotation]: ...
