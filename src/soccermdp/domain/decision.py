@@ -9,13 +9,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
-
 from soccermdp.domain import kernels, mdp
 from soccermdp.domain.grid import grid_for
 from soccermdp.domain.kicking import KickEvaluation, evaluate_kicks
 from soccermdp.domain.mdp import BallControlValue
-from soccermdp.domain.positioning import PositioningChoice, position, reach
+from soccermdp.domain.positioning import KickTerms, PositioningChoice, position_in_team, reach
 from soccermdp.domain.roles import Roles, assign_roles
 from soccermdp.domain.situation import Situation
 
@@ -51,14 +49,12 @@ def decide(situation: Situation, start: BallControlValue | None = None) -> Decis
         d_kick = kicker.pose.point.distance_to(ball)
         d_opp = float(kernels.nearest(opp_xy, ball.x, ball.y))
         kicker_speed = situation.speed_of(kicker)
-        active = [r for r in situation.own if not r.penalised]
+        terms = KickTerms.of(kicks)
+        row = {r.id: k for k, r in enumerate(r for r in situation.own if not r.penalised)}
         for r in roles.positioning:
-            others = np.array(
-                [[o.pose.x, o.pose.y] for o in active if o is not r], dtype=np.float64
-            ).reshape(-1, 2)
             rho = reach(d_kick, d_opp, situation.speed_of(r), kicker_speed, params.min_reach)
-            positioning[r.id] = position(
-                f, value, kicks, r.pose.point, rho, float(p_now), others, opp_xy
+            positioning[r.id] = position_in_team(
+                f, value, terms, own_xy, row[r.id], rho, float(p_now), opp_xy
             )
     return Decision(situation, roles, value, kicks, positioning, float(p_now))
 

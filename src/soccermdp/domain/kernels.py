@@ -63,10 +63,12 @@ def nearest(xy: np.ndarray, x: float, y: float) -> float:
     """Distance from (x, y) to the nearest row of ``xy`` (inf when empty)."""
     best = math.inf
     for k in range(xy.shape[0]):
-        d = math.hypot(x - xy[k, 0], y - xy[k, 1])
+        dx = x - xy[k, 0]
+        dy = y - xy[k, 1]
+        d = dx * dx + dy * dy
         if d < best:
             best = d
-    return best
+    return math.sqrt(best)
 
 
 @njit(cache=True, inline="always")
@@ -308,37 +310,161 @@ def kick_values(
 
 
 @njit(cache=True)
-def positioning_values(
-    cand: np.ndarray,
-    p_now: float,
+def _into(
+    px: float, py: float, cx: float, cy: float, rho: float, hx: float, hy: float
+) -> tuple[float, float]:
+    """A point of disk(c, rho) on the field near p (alternating projections)."""
+    for _ in range(8):
+        dx = px - cx
+        dy = py - cy
+        n = math.hypot(dx, dy)
+        if n > rho:
+            px = cx + dx * (rho / n)
+            py = cy + dy * (rho / n)
+        px = min(max(px, -hx), hx)
+        py = min(max(py, -hy), hy)
+    return px, py
+
+
+@njit(cache=True)
+def position_candidates(
+    cx: float,
+    cy: float,
+    rho: float,
+    hx: float,
+    hy: float,
+    lattice: np.ndarray,
+    segment: int,
+    ax: float,
+    ay: float,
+    bx: float,
+    by: float,
+) -> np.ndarray:
+    """The robot's own place, then ``lattice`` (unit disk) scaled to rho, then
+    ``segment`` points between the reachable points nearest a and b; only
+    points on the field and within rho."""
+    pa = _into(ax, ay, cx, cy, rho, hx, hy)
+    pb = _into(bx, by, cx, cy, rho, hx, hy)
+    n_l = lattice.shape[0]
+    out = np.empty((1 + n_l + segment, 2))
+    out[0, 0] = cx
+    out[0, 1] = cy
+    m = 1
+    lim = (rho * (1.0 + 1e-12)) ** 2
+    for k in range(n_l + segment):
+        if k < n_l:
+            x = cx + rho * lattice[k, 0]
+            y = cy + rho * lattice[k, 1]
+        else:
+            t = (k - n_l) / (segment - 1) if segment > 1 else 0.0
+            x = pa[0] + t * (pb[0] - pa[0])
+            y = pa[1] + t * (pb[1] - pa[1])
+        if abs(x) <= hx and abs(y) <= hy and (x - cx) ** 2 + (y - cy) ** 2 <= lim:
+            out[m, 0] = x
+            out[m, 1] = y
+            m += 1
+    return out[:m]
+
+
+@njit(cache=True)
+def position_robot(
+    own: np.ndarray,
+    me: int,
+    opp: np.ndarray,
+    rho: float,
+    hx: float,
+    hy: float,
+    lattice: np.ndarray,
+    segment: int,
     targets: np.ndarray,
     fixed: np.ndarray,
     fixed_q: np.ndarray,
-    va: np.ndarray,
-    vb: np.ndarray,
-    others: np.ndarray,
-    opp_d: np.ndarray,
-) -> np.ndarray:
-    """Q(m) of eq. 19 for every candidate row of ``cand``.
+    v0: np.ndarray,
+    v1: np.ndarray,
+    x0: float,
+    y0: float,
+    dx: float,
+    dy: float,
+    p_now: float,
+    tie: float,
+) -> tuple[float, float, float, int]:
+    """Eq. 19 for own robot ``me`` (a row of ``own``): the best candidate and its Q.
 
-    ``targets`` holds x_max and x_min.  For target t: ``fixed[t]`` says its value
-    does not depend on m (goal or out, value ``fixed_q[t]``); otherwise
-    ``va[t]``/``vb[t]`` are V(t, 0)/V(t, 1), ``others[t]`` the distance from t to
-    the nearest other own robot and ``opp_d[t]`` to the nearest opponent.
+    ``targets`` holds x_max and x_min.  A target with ``fixed`` set (goal or
+    out) is worth ``fixed_q`` wherever the robot goes.  Otherwise its value is
+    EV at the target with only this robot moved to the candidate m:
+    p from d = min(nearest other own robot, |m - target|) and the opponents.
+    Among candidates within ``tie`` of the best, the one nearest the robot wins.
     """
+    cx = own[me, 0]
+    cy = own[me, 1]
+    cand = position_candidates(
+        cx, cy, rho, hx, hy, lattice, segment, targets[0, 0], targets[0, 1], targets[1, 0], targets[1, 1]
+    )
+    va = np.empty(2)
+    vb = np.empty(2)
+    others = np.empty(2)
+    opp_d = np.empty(2)
+    for t in range(2):
+        tx = targets[t, 0]
+        ty = targets[t, 1]
+        if fixed[t]:
+            continue
+        va[t] = interp(v0, x0, y0, dx, dy, tx, ty)
+        vb[t] = interp(v1, x0, y0, dx, dy, tx, ty)
+        best = math.inf
+        for k in range(own.shape[0]):
+            if k != me:
+                ex = tx - own[k, 0]
+                ey = ty - own[k, 1]
+                d2 = ex * ex + ey * ey
+                if d2 < best:
+                    best = d2
+        others[t] = math.sqrt(best)
+        opp_d[t] = nearest(opp, tx, ty)
     m = cand.shape[0]
-    out = np.empty(m)
+    q = np.empty(m)
+    top = -math.inf
     for k in range(m):
         total = 0.0
         for t in range(2):
             if fixed[t]:
                 ev = fixed_q[t]
             else:
-                d = math.hypot(cand[k, 0] - targets[t, 0], cand[k, 1] - targets[t, 1])
+                ex = cand[k, 0] - targets[t, 0]
+                ey = cand[k, 1] - targets[t, 1]
+                d = math.sqrt(ex * ex + ey * ey)
                 if others[t] < d:
                     d = others[t]
                 po, pq = split(d, opp_d[t])
                 ev = po * va[t] + pq * vb[t]
             total += (p_now if t == 0 else 1.0 - p_now) * ev
-        out[k] = total
-    return out
+        q[k] = total
+        if total > top:
+            top = total
+    pick = 0
+    best_move = math.inf
+    for k in range(m):
+        if q[k] >= top - tie:
+            mv = (cand[k, 0] - cx) ** 2 + (cand[k, 1] - cy) ** 2
+            if mv < best_move:
+                best_move = mv
+                pick = k
+    return cand[pick, 0], cand[pick, 1], q[pick], m
+
+
+@njit(cache=True)
+def extreme_kicks(q_us: np.ndarray, q_them: np.ndarray, n_dist: int, dists: np.ndarray) -> tuple[int, int]:
+    """(best, worst): largest q_us and smallest q_them; ties to the longer kick, then the smaller angle."""
+    best = 0
+    worst = 0
+    for k in range(1, q_us.shape[0]):
+        a = q_us[k]
+        b = q_us[best]
+        if a > b or (a == b and dists[k % n_dist] > dists[best % n_dist]):
+            best = k
+        a = q_them[k]
+        b = q_them[worst]
+        if a < b or (a == b and dists[k % n_dist] > dists[worst % n_dist]):
+            worst = k
+    return best, worst

@@ -92,18 +92,6 @@ def kick_set(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
     return angles, dists
 
 
-def _pick(q: np.ndarray, dists: np.ndarray, largest: bool) -> int:
-    """Index of the extreme Q; ties go to the longer kick, then the smaller angle."""
-    ns = dists.shape[0]
-    target = q.max() if largest else q.min()
-    tied = np.flatnonzero(q == target)
-    if tied.size == 1:
-        return int(tied[0])
-    # among ties: longest distance first, then lowest angle index
-    d = dists[tied % ns]
-    return int(tied[np.lexsort((tied // ns, -d))[0]])
-
-
 def clamp_ball(field: FieldSpec, ball: Point) -> Point:
     """A ball seen off the field is decided for at the nearest point on the field."""
     return Point(
@@ -128,7 +116,5 @@ def evaluate_kicks(
         z.x, z.y, dists, angles, field.half_length, field.half_width, 0.5 * field.goal_width,
         value.own, value.opp, g.xs[0], g.ys[0], g.dx, g.dy, own_xy, opp_xy,
     )
-    return KickEvaluation(
-        z, angles, dists, targets, q_us, q_them, outcomes,
-        _pick(q_us, dists, True), _pick(q_them, dists, False),
-    )
+    best, worst = kernels.extreme_kicks(q_us, q_them, dists.shape[0], dists)
+    return KickEvaluation(z, angles, dists, targets, q_us, q_them, outcomes, int(best), int(worst))

@@ -54,35 +54,15 @@ def _unit_lattice(rings: int) -> np.ndarray:
     return out
 
 
-def _into(p: np.ndarray, centre: np.ndarray, rho: float, field: FieldSpec) -> np.ndarray:
-    """A point of disk(centre, rho) on the field near p (alternating projections)."""
-    hx, hy = field.half_length, field.half_width
-    for _ in range(8):
-        d = p - centre
-        n = math.hypot(d[0], d[1])
-        if n > rho:
-            p = centre + d * (rho / n)
-        p = np.array([min(max(p[0], -hx), hx), min(max(p[1], -hy), hy)])
-    return p
-
-
 def candidates(field: FieldSpec, robot: Point, rho: float, x_max: Point, x_min: Point) -> np.ndarray:
     """Candidate positions: the robot's own place first, then a polar lattice of
     the reach disk and the segment between the two targets' nearest reachable
     points, all inside the field and within ``rho``."""
-    c = np.array([robot.x, robot.y])
-    lattice = c + rho * _unit_lattice(RINGS)[1:]
-    a = _into(np.array([x_max.x, x_max.y]), c, rho, field)
-    b = _into(np.array([x_min.x, x_min.y]), c, rho, field)
-    t = np.linspace(0.0, 1.0, SEGMENT_SAMPLES)[:, None]
-    seg = a + t * (b - a)
-    pts = np.concatenate((lattice, seg))
-    ok = (
-        (np.abs(pts[:, 0]) <= field.half_length)
-        & (np.abs(pts[:, 1]) <= field.half_width)
-        & (np.hypot(pts[:, 0] - c[0], pts[:, 1] - c[1]) <= rho * (1.0 + 1e-12))
+    out: np.ndarray = kernels.position_candidates(
+        robot.x, robot.y, rho, field.half_length, field.half_width,
+        _unit_lattice(RINGS)[1:], SEGMENT_SAMPLES, x_max.x, x_max.y, x_min.x, x_min.y,
     )
-    return np.concatenate((c[None, :], pts[ok]))
+    return out
 
 
 def reach(
@@ -97,27 +77,46 @@ def reach(
     return max(rho, min_reach)
 
 
-def _target_terms(
-    kicks: KickEvaluation,
+@dataclass(frozen=True, eq=False)
+class KickTerms:
+    """What eq. 19 needs of the two kicks, prepared once per decision."""
+
+    targets: np.ndarray  # rows x_max, x_min
+    fixed: np.ndarray  # target's value does not depend on m (goal or out)
+    fixed_q: np.ndarray  # Q of our best kick, Q of their best kick
+
+    @staticmethod
+    def of(kicks: KickEvaluation) -> KickTerms:
+        b, w = kicks.best, kicks.worst
+        return KickTerms(
+            np.stack((kicks.targets[b], kicks.targets[w])),
+            np.array([kicks.outcomes[b] != Outcome.FIELD, kicks.outcomes[w] != Outcome.FIELD]),
+            np.array([kicks.q_us[b], kicks.q_them[w]]),
+        )
+
+
+def position_in_team(
+    field: FieldSpec,
     value: BallControlValue,
-    others_xy: np.ndarray,
+    terms: KickTerms,
+    own_xy: np.ndarray,
+    me: int,
+    rho: float,
+    p_now: float,
     opp_xy: np.ndarray,
-    index: int,
-    ours: bool,
-) -> tuple[bool, float, float, float, float, float]:
-    """(fixed, fixed_q, V0, V1, nearest other own, nearest opponent) at one kick's target."""
-    q = float(kicks.q_us[index] if ours else kicks.q_them[index])
-    if int(kicks.outcomes[index]) != Outcome.FIELD:
-        return True, q, 0.0, 0.0, 0.0, 0.0
-    x, y = float(kicks.targets[index, 0]), float(kicks.targets[index, 1])
-    return (
-        False,
-        q,
-        value.at(x, y, 0),
-        value.at(x, y, 1),
-        float(kernels.nearest(others_xy, x, y)),
-        float(kernels.nearest(opp_xy, x, y)),
+) -> PositioningChoice:
+    """Eq. 19 for the robot in row ``me`` of ``own_xy`` (the own robots on the field)."""
+    g = value.grid
+    x, y, q, n = kernels.position_robot(
+        own_xy, me, opp_xy, rho, field.half_length, field.half_width,
+        _unit_lattice(RINGS)[1:], SEGMENT_SAMPLES, terms.targets, terms.fixed, terms.fixed_q,
+        value.own, value.opp, g.xs[0], g.ys[0], g.dx, g.dy, p_now, TIE,
     )
+    t = terms.targets
+    d_max = math.hypot(x - t[0, 0], y - t[0, 1])
+    d_min = math.hypot(x - t[1, 0], y - t[1, 1])
+    mode = "attack" if d_max < d_min else "defend"
+    return PositioningChoice(Point(float(x), float(y)), float(q), mode, rho, int(n))
 
 
 def position(
@@ -130,30 +129,11 @@ def position(
     others_xy: np.ndarray,
     opp_xy: np.ndarray,
 ) -> PositioningChoice:
-    """The best candidate by eq. 19 (ties: the one nearest the robot)."""
-    best_k, worst_k = kicks.best_kick, kicks.opponent_kick
-    x_max, x_min = best_k.target, worst_k.target
-    cand = candidates(field, robot, rho, x_max, x_min)
-    t_max = _target_terms(kicks, value, others_xy, opp_xy, kicks.best, True)
-    t_min = _target_terms(kicks, value, others_xy, opp_xy, kicks.worst, False)
-    q = kernels.positioning_values(
-        cand,
-        p_now,
-        np.array([[x_max.x, x_max.y], [x_min.x, x_min.y]]),
-        np.array([t_max[0], t_min[0]]),
-        np.array([t_max[1], t_min[1]]),
-        np.array([t_max[2], t_min[2]]),
-        np.array([t_max[3], t_min[3]]),
-        np.array([t_max[4], t_min[4]]),
-        np.array([t_max[5], t_min[5]]),
-    )
-    top = q.max()
-    tied = np.flatnonzero(q >= top - TIE)
-    if tied.size > 1:
-        moved = np.hypot(cand[tied, 0] - robot.x, cand[tied, 1] - robot.y)
-        k = int(tied[np.argmin(moved)])
-    else:
-        k = int(tied[0])
-    target = Point(float(cand[k, 0]), float(cand[k, 1]))
-    mode = "attack" if target.distance_to(x_max) < target.distance_to(x_min) else "defend"
-    return PositioningChoice(target, float(q[k]), mode, rho, int(cand.shape[0]))
+    """The best of :func:`candidates` by eq. 19 (ties: the one nearest the robot).
+
+    ``others_xy``: the other own robots on the field (kicker and goalie included).
+    """
+    own = np.empty((others_xy.shape[0] + 1, 2))
+    own[0] = (robot.x, robot.y)
+    own[1:] = others_xy
+    return position_in_team(field, value, KickTerms.of(kicks), own, 0, rho, p_now, opp_xy)
