@@ -7,14 +7,16 @@ the modules that call these.  Arrays of the ball-control value have shape
 The solver is value iteration exactly as MODEL.md states it (Jacobi sweeps from
 a given start, stop when the largest change is below the tolerance).  What makes
 it fast is how one sweep takes the max and the min of ``E`` over every reach
-disk: the disk is cut into one vertical span per column offset ``di`` (half
-height ``w(di)``), the spans of one source column are grown one row at a time
-(``w -> w + 1`` costs two comparisons per cell, a running extremum) and each
-span, once grown to its height, is folded into the target column ``i - di``.
-A sweep so costs ``O(nx * ny * (w_max + n_di))`` instead of the
-``O(nx * ny * disk area)`` of a footprint filter, the max and the min share the
-pass, and target columns whose every cell reaches a goal (value fixed at
-+-gamma) are skipped.
+disk.  The disk is cut into one vertical span per column offset ``di`` (half
+height ``w(di)``).  Running extrema over each column are grown one row at a time
+(``w -> w + 1`` costs two comparisons per cell), and once they reach a span's
+height that span is folded in for all target columns at once, as one long
+contiguous loop over the flattened grid.  A sweep so costs
+``O(nx * ny * (w_max + n_di))`` instead of the ``O(nx * ny * disk area)`` of a
+footprint filter; the max and the min share the pass, and the max is skipped
+in columns where every cell reaches the opponents' goal (value fixed at
++gamma), the min where every cell reaches the own goal.  Max and min are
+exact, so the iterates are bit for bit those of plain value iteration.
 """
 
 from __future__ import annotations
@@ -118,35 +120,50 @@ def _sweep(
 ) -> None:
     """hi/lo <- max/min of ``e`` over every cell's reach disk (centre excluded).
 
-    The max is only wanted in columns ``i < imax_hi`` and the min in columns
-    ``i >= imin_lo`` (elsewhere a goal is in reach and the value is fixed).
-    Loops run over slices with non-negative indices only, so that numba drops
-    its wrap-around checks and LLVM vectorises them; the values are never NaN,
-    hence ``fastmath={"nnan"}``: exact max/min instructions, nothing reassociated.
+    All arrays are ``(nx, ny)``.  The spans come sorted by half height ``w``;
+    ``hh``/``hl`` hold, for every cell, the extremum of its own column within
+    ``1 <= |dj| <= w`` (grown one ``w`` at a time), ``fh``/``fl`` the same with
+    the cell itself.  A span ``di`` then folds whole columns at once: target
+    columns ``i`` take the extremum with source columns ``i + di``, one long
+    contiguous loop over the flattened block.  The max is only wanted in
+    columns ``i < imax_hi`` and the min in columns ``i >= imin_lo`` (elsewhere
+    a goal is in reach and the value is fixed).  Loops run over slices indexed
+    from 0, so that numba drops its wrap-around checks and LLVM vectorises them;
+    the values are never NaN, hence ``fastmath={"nnan"}``: exact max/min
+    instructions, nothing reassociated.
     """
     nx, ny = e.shape
-    hi[:imax_hi, :] = -math.inf
-    lo[imin_lo:, :] = math.inf
-    nspan = span_di.shape[0]
-    for src in range(nx):
-        col = e[src]
-        hh[:] = -math.inf
-        hl[:] = math.inf
-        w = 0
-        full_at = -1  # the width at which fh/fl (hollow span + centre) are valid
-        for k in range(nspan):
-            tgt = src - span_di[k]
-            want_hi = 0 <= tgt < imax_hi
-            want_lo = imin_lo <= tgt < nx
-            if not (want_hi or want_lo):
-                continue
-            while w < span_w[k]:
-                w += 1
-                m = ny - w
-                up_h = hh[w:]
-                up_l = hl[w:]
-                dn_h = hh[:m]
-                dn_l = hl[:m]
+    n = nx * ny
+    ef = e.reshape(n)
+    hif = hi.reshape(n)
+    lof = lo.reshape(n)
+    hhf = hh.reshape(n)
+    hlf = hl.reshape(n)
+    fhf = fh.reshape(n)
+    flf = fl.reshape(n)
+    hif[: imax_hi * ny] = -math.inf
+    lof[imin_lo * ny :] = math.inf
+    hhf[:] = -math.inf
+    hlf[:] = math.inf
+    w = 0
+    full_at = -1  # the width at which fh/fl are valid
+    for k in range(span_di.shape[0]):
+        d = span_di[k]
+        a = max(0, -d)
+        b = min(nx, nx - d)
+        ha, hb = a, min(b, imax_hi)
+        la, lb = max(a, imin_lo), b
+        if ha >= hb and la >= lb:
+            continue
+        while w < span_w[k]:
+            w += 1
+            m = ny - w
+            for i in range(nx):
+                col = e[i]
+                up_h = hh[i, w:]
+                up_l = hl[i, w:]
+                dn_h = hh[i, :m]
+                dn_l = hl[i, :m]
                 below = col[:m]
                 above = col[w:]
                 for j in range(m):
@@ -155,25 +172,27 @@ def _sweep(
                 for j in range(m):
                     dn_h[j] = np.maximum(dn_h[j], above[j])
                     dn_l[j] = np.minimum(dn_l[j], above[j])
-            if span_di[k] == 0:
-                sh = hh
-                sl = hl
-            else:
-                if full_at != w:
-                    for j in range(ny):
-                        fh[j] = np.maximum(hh[j], col[j])
-                        fl[j] = np.minimum(hl[j], col[j])
-                    full_at = w
-                sh = fh
-                sl = fl
-            if want_hi:
-                row = hi[tgt]
-                for j in range(ny):
-                    row[j] = np.maximum(row[j], sh[j])
-            if want_lo:
-                row = lo[tgt]
-                for j in range(ny):
-                    row[j] = np.minimum(row[j], sl[j])
+        if d == 0:
+            sh = hhf
+            sl = hlf
+        else:
+            if full_at != w:
+                for t in range(n):
+                    fhf[t] = np.maximum(hhf[t], ef[t])
+                    flf[t] = np.minimum(hlf[t], ef[t])
+                full_at = w
+            sh = fhf
+            sl = flf
+        if ha < hb:
+            out = hif[ha * ny : hb * ny]
+            inp = sh[(ha + d) * ny : (hb + d) * ny]
+            for t in range(out.shape[0]):
+                out[t] = np.maximum(out[t], inp[t])
+        if la < lb:
+            out = lof[la * ny : lb * ny]
+            inp = sl[(la + d) * ny : (lb + d) * ny]
+            for t in range(out.shape[0]):
+                out[t] = np.minimum(out[t], inp[t])
 
 
 @njit(cache=True)
@@ -201,10 +220,10 @@ def solve(
     e = np.empty((nx, ny))
     hi = np.empty((nx, ny))
     lo = np.empty((nx, ny))
-    hh = np.empty(ny)
-    hl = np.empty(ny)
-    fh = np.empty(ny)
-    fl = np.empty(ny)
+    hh = np.empty((nx, ny))
+    hl = np.empty((nx, ny))
+    fh = np.empty((nx, ny))
+    fl = np.empty((nx, ny))
     change = math.inf
     it = 0
     while it < max_iter:
