@@ -96,6 +96,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("presets", help="list the field presets")
     p.set_defaults(run=_cmd_presets)
+
+    from soccermdp.infra import robot_cli
+
+    robot_cli.add_parser(sub)
     return parser
 
 

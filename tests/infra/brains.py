@@ -1,0 +1,36 @@
+"""Tiny brains for protocol tests, loadable as ``tests.infra.brains:NAME`` by a robot process."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from soccermdp.domain.config import Preset
+from soccermdp.domain.sim.types import Annotation, Perception, RobotCommand
+
+
+class Echo:
+    """Answers at once with vx = the perception's time and vy = its robot number."""
+
+    def __init__(self, number: int) -> None:
+        self.number = number
+
+    def think(self, perception: Perception) -> tuple[RobotCommand, Annotation]:
+        return RobotCommand(vx=perception.time, vy=float(self.number)), Annotation(role="P")
+
+
+class Sleepy(Echo):
+    """Like Echo, but thinks for 200 ms (wall) first."""
+
+    def think(self, perception: Perception) -> tuple[RobotCommand, Annotation]:
+        time.sleep(0.2)
+        return super().think(perception)
+
+
+def echo(number: int, preset: Preset, rng: np.random.Generator) -> Echo:
+    return Echo(number)
+
+
+def sleepy(number: int, preset: Preset, rng: np.random.Generator) -> Sleepy:
+    return Sleepy(number)
