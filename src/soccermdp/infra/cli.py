@@ -7,6 +7,7 @@ exits with status 2; no traceback.
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import sys
 from collections.abc import Sequence
@@ -16,6 +17,9 @@ from soccermdp import __version__
 from soccermdp.errors import InputError
 
 EXIT_USAGE = 2
+
+#: Modules that add a subcommand: each has ``add_parser(subparsers)`` setting ``run``.
+COMMAND_MODULES: tuple[str, ...] = ("soccermdp.infra.robot_cli",)
 
 
 def _fail(command: str, message: str) -> NoReturn:
@@ -97,9 +101,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("presets", help="list the field presets")
     p.set_defaults(run=_cmd_presets)
 
-    from soccermdp.infra import robot_cli
-
-    robot_cli.add_parser(sub)
+    for name in COMMAND_MODULES:
+        importlib.import_module(name).add_parser(sub)
     return parser
 
 

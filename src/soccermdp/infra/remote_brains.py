@@ -1,0 +1,97 @@
+"""Brains in other processes: a :class:`~soccermdp.domain.sim.match.BrainPool` over sockets.
+
+Lock-step: every decision instant, each robot gets its perception and the
+pool waits (up to ``timeout`` wall seconds) for all answers.  The wall time a
+robot took, times ``cpu_factor``, is its think delay: the match loop applies
+the command that much simulated time later.  A robot that does not answer
+keeps its last command for one decision period, then stands still.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import IO
+
+from soccermdp.domain.sim.types import STAND, Annotation, Perception, RobotCommand, RobotKey
+from soccermdp.infra.robot_server import RobotServer
+
+
+@dataclass(frozen=True, slots=True)
+class Timing:
+    """How thinking time is accounted for."""
+
+    #: Longest wall time the engine waits for a robot's answer at one decision instant.
+    timeout: float = 1.0
+    #: Simulated seconds charged per wall second of thinking (a slower robot CPU: > 1).
+    cpu_factor: float = 1.0
+
+
+class RemoteBrains:
+    """Asks robot processes through a running :class:`RobotServer`."""
+
+    def __init__(self, server: RobotServer, timing: Timing | None = None) -> None:
+        self.server = server
+        self.timing = timing or Timing()
+        self.seq = 0
+        self._last: dict[RobotKey, tuple[RobotCommand, Annotation]] = {}
+        self._missed: dict[RobotKey, int] = {}
+        self._delays: list[float] = []
+        #: Wall seconds each answer took (for benchmarks and tests), per robot.
+        self.think_times: dict[RobotKey, list[float]] = {}
+
+    def think(self, requests: Sequence[tuple[RobotKey, Perception]]) -> list[tuple[RobotCommand, Annotation]]:
+        self.seq += 1
+        replies = self.server.exchange(dict(requests), self.seq, self.timing.timeout)
+        out: list[tuple[RobotCommand, Annotation]] = []
+        delays: list[float] = []
+        for key, _ in requests:
+            r = replies.get(key)
+            if r is not None:
+                self._last[key] = (r.command, r.annotation)
+                self._missed[key] = 0
+                self.think_times.setdefault(key, []).append(r.think_time)
+                out.append((r.command, r.annotation))
+                delays.append(r.think_time * self.timing.cpu_factor)
+                continue
+            missed = self._missed.get(key, 0) + 1
+            self._missed[key] = missed
+            last = self._last.get(key)
+            if last is not None and missed <= 1:
+                out.append(last)
+            else:
+                out.append((STAND, last[1] if last is not None else Annotation(role="?")))
+            delays.append(0.0)
+        self._delays = delays
+        return out
+
+    def delays(self) -> list[float]:
+        """Simulated seconds before each answer of the last :meth:`think` takes effect."""
+        return list(self._delays)
+
+    def close(self) -> None:
+        self.server.stop()
+
+
+def launch_robot(
+    host: str,
+    port: int,
+    key: RobotKey,
+    team: str,
+    token: str,
+    extra_env: dict[str, str] | None = None,
+    stderr: int | IO[bytes] = subprocess.DEVNULL,
+) -> subprocess.Popen[bytes]:
+    """Start ``soccermdp robot`` for one robot as its own OS process."""
+    cmd = [
+        sys.executable, "-m", "soccermdp.infra.cli", "robot",
+        "--team", team, "--side", key.side.value, "--id", str(key.number),
+        "--host", host, "--port", str(port), "--token", token,
+    ]  # fmt: skip
+    env = dict(os.environ)
+    if extra_env:
+        env.update(extra_env)
+    return subprocess.Popen(cmd, env=env, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=stderr)
