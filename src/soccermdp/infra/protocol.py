@@ -296,8 +296,8 @@ def annotation_from(o: Any) -> Annotation:
             raise ProtocolError("bad_message", "'positioning_target' must be [x, y] or null")
         pt = Point(_num({"v": target[0]}, "v"), _num({"v": target[1]}, "v"))
     mode = o.get("mode")
-    if mode is not None and mode not in ("attack", "defend"):
-        raise ProtocolError("bad_message", "'mode' must be 'attack', 'defend' or null")
+    if mode is not None and (not isinstance(mode, str) or len(mode) > 16):
+        raise ProtocolError("bad_message", "'mode' must be a short string (e.g. 'attack', 'defend') or null")
     chosen = _cand_from(o.get("chosen_kick"))
     theirs = _cand_from(o.get("opponent_kick"))
     return Annotation(role, cands, chosen, theirs, pt, mode)
