@@ -104,6 +104,14 @@ class Perception:
     our_kickoff: bool
     score_ours: int = 0
     score_theirs: int = 0
+    #: The standard kick-off pose the engine suggests for this robot (own frame), in
+    #: INITIAL / READY / SET; None while PLAYING.  Any legal pose will do (see docs/simulator.md).
+    ready_pose: Pose | None = None
+    #: True when the OTHER team has the kick-off in progress (stay out of the centre circle).
+    their_kickoff: bool = False
+    #: Playing time left in the current half (s), and which half (1 or 2).
+    time_left: float = 0.0
+    half: int = 1
 
 
 @dataclass(frozen=True, slots=True)
@@ -143,6 +151,8 @@ class BodySpec:
     max_sideways: float = 0.12
     max_turn: float = 1.0
     max_accel: float = 0.5
+    #: Turn-rate change limit (rad/s^2); added for the engine, default keeps old code valid.
+    max_turn_accel: float = 4.0
     kick_duration: float = 0.6
     kick_zone_x: tuple[float, float] = (0.10, 0.24)
     kick_zone_y: float = 0.08

@@ -1,0 +1,124 @@
+"""Go to a pose, walking around the other robots (a potential field).
+
+The attraction is a saturated proportional pull towards the target; every
+robot (either team) closer than ``influence`` beyond body contact pushes back
+and deflects sideways, so two robots meeting head-on slide past each other
+instead of stalling in the field's local minimum.  Far from the target the
+robot faces where it walks (a NAO walks fastest forward); near it, it turns
+to the wanted heading.  No state: the same perception gives the same command.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from soccermdp.domain.frame import Point, Pose, wrap_angle
+from soccermdp.domain.sim.types import STAND, BodySpec, Perception, RobotCommand
+from soccermdp.domain.skills.motion import heading_error, limited, to_body
+
+
+@dataclass(frozen=True, slots=True)
+class Obstacle:
+    """A disc to keep clear of, besides the robots (e.g. the ball while walking round it)."""
+
+    centre: Point
+    radius: float
+    #: Gap (m) below which it pushes; None: the go-to's ``influence``.
+    influence: float | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class GoToParams:
+    """Gains and distances of the go-to skill."""
+
+    #: Speed = gain x distance (1/s) until the body's limit: smooth arrival, no overshoot.
+    gain: float = 2.0
+    #: Turn rate = turn_gain x heading error (1/s), clipped to the body's limit.
+    turn_gain: float = 2.5
+    #: Beyond this distance (m) the robot faces its direction of travel.
+    face_distance: float = 0.5
+    #: Close enough (m, rad) to stop: avoids dithering about the target.
+    position_tolerance: float = 0.02
+    heading_tolerance: float = 0.05
+    #: Obstacles whose gap to our body is below this (m) push us.
+    influence: float = 0.35
+    #: Push at zero gap, as a multiple of our top speed (away / sideways).
+    repulsion: float = 1.5
+    deflection: float = 1.0
+
+
+DEFAULT_GOTO = GoToParams()
+
+
+def _blend_heading(travel: float, final: float, w: float) -> float:
+    """The heading a fraction ``w`` of the way from ``final`` to ``travel``."""
+    return wrap_angle(final + w * wrap_angle(travel - final))
+
+
+def go_to(
+    perception: Perception,
+    body: BodySpec,
+    target: Pose,
+    obstacles: tuple[Obstacle, ...] = (),
+    params: GoToParams = DEFAULT_GOTO,
+) -> RobotCommand:
+    """Walk towards ``target`` (field frame), avoiding robots and ``obstacles``."""
+    me = perception.me.pose
+    dx, dy = target.x - me.x, target.y - me.y
+    dist = math.hypot(dx, dy)
+    if dist <= params.position_tolerance and abs(heading_error(me, target.theta)) <= params.heading_tolerance:
+        return STAND
+    vmax = body.max_forward
+    if dist > 0.0:
+        speed = min(vmax, params.gain * dist)
+        wx, wy = dx / dist * speed, dy / dist * speed
+        ux, uy = dx / dist, dy / dist
+    else:
+        wx = wy = ux = uy = 0.0
+    for cx, cy, r, reach in _discs(perception, body, obstacles, params.influence):
+        ox, oy = me.x - cx, me.y - cy
+        d = math.hypot(ox, oy)
+        gap = d - body.radius - r
+        if gap >= reach or d == 0.0:
+            continue
+        ox, oy = ox / d, oy / d
+        ahead = -(ox * ux + oy * uy)  # > 0 when the obstacle lies in our way
+        if gap > 0.02 and (ahead <= -0.2 or dist < d - r):
+            continue  # behind us, or beyond the target: no reason to swerve
+        s = ((reach - max(gap, 0.0)) / reach) ** 2 * vmax
+        wx += params.repulsion * s * ox
+        wy += params.repulsion * s * oy
+        # slide past on the side the target lies on (left of the obstacle by default)
+        tx, ty = -oy, ox
+        if tx * ux + ty * uy < 0.0:
+            tx, ty = -tx, -ty
+        k = params.deflection * s * max(ahead, 0.0)
+        wx += k * tx
+        wy += k * ty
+    n = math.hypot(wx, wy)
+    if n > vmax:
+        wx, wy = wx / n * vmax, wy / n * vmax
+    w = min(max((dist - params.face_distance) / params.face_distance, 0.0), 1.0)
+    heading = _blend_heading(math.atan2(dy, dx), target.theta, w) if dist > 0.0 else target.theta
+    omega = params.turn_gain * heading_error(me, heading)
+    # limited() scales onto the body's speed ellipse, keeping the direction
+    bx, by = to_body(me, wx, wy)
+    return limited(body, bx, by, omega)
+
+
+def _discs(
+    perception: Perception, body: BodySpec, obstacles: tuple[Obstacle, ...], influence: float
+) -> list[tuple[float, float, float, float]]:
+    """Every disc to avoid (x, y, radius, influence): the other robots, then ``obstacles``."""
+    out = [
+        (r.pose.x, r.pose.y, body.radius, influence)
+        for group in (perception.teammates, perception.opponents)
+        for r in group
+        if not r.penalised
+    ]
+    out.extend(
+        (o.centre.x, o.centre.y, o.radius, influence if o.influence is None else o.influence)
+        for o in obstacles
+    )
+    return out

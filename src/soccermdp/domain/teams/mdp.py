@@ -1,0 +1,139 @@
+"""The paper's team: every robot runs the decision core on its own world model.
+
+Each think builds a :class:`Situation` from the robot's perception (itself
+and its teammates as ``own``, the opponents as ``opp``; robot number 1 or a
+goalie flag marks a goalie), runs :meth:`DecisionMaker.decide` (one maker per
+brain, warm-started from its previous solve) and acts on its own role:
+
+* kicker: approach the ball and kick with the chosen angle and distance.  A
+  kick chosen earlier is kept while its Q stays within ``COMMIT_Q`` of the
+  best and the ball has not moved ``COMMIT_BALL`` m: otherwise the choice
+  can flip between near-equal kicks as the kicker walks (it changes the
+  MDP), and the kicker circles the ball without kicking;
+* positioning robot: walk to its eq. 19 target, facing the ball;
+* goalie: the shared goalie skill; when it comes out to clear it kicks the
+  decision core's best kick (the same criterion as every other kick).
+
+When the ball is not seen the brain decides from the last position it saw
+(see :mod:`soccermdp.domain.teams.base`).  Positions more than 0.9 m off the
+field are clamped (the decision core refuses more than 1 m), and a team that
+sees no opponent decides against an empty opponent team.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from soccermdp.domain.config import Preset
+from soccermdp.domain.decision import Decision, DecisionMaker
+from soccermdp.domain.frame import Point, Pose
+from soccermdp.domain.roles import Role
+from soccermdp.domain.sim.types import (
+    Annotation,
+    BodySpec,
+    KickCandidate,
+    Perception,
+    RobotCommand,
+    SeenRobot,
+)
+from soccermdp.domain.situation import RobotState, Situation
+from soccermdp.domain.skills.goalie import keep_goal
+from soccermdp.domain.skills.goto import go_to
+from soccermdp.domain.skills.kick import approach_and_kick
+from soccermdp.domain.teams.base import TeamBrain, is_goalie
+
+#: Keep the previous kick while its Q is this close to the best one.
+COMMIT_Q = 0.02
+#: ... and while the ball has moved less than this (m) since it was chosen.
+COMMIT_BALL = 0.3
+#: How far (m) off the field a perceived position may be before it is clamped.
+CLAMP_MARGIN = 0.9
+
+
+def _clamp(preset: Preset, x: float, y: float) -> tuple[float, float]:
+    hx = preset.field.half_length + CLAMP_MARGIN
+    hy = preset.field.half_width + CLAMP_MARGIN
+    return min(max(x, -hx), hx), min(max(y, -hy), hy)
+
+
+def _state(preset: Preset, r: SeenRobot) -> RobotState:
+    x, y = _clamp(preset, r.pose.x, r.pose.y)
+    return RobotState(r.number, Pose(x, y, r.pose.theta), goalie=is_goalie(r), penalised=r.penalised)
+
+
+#: Stands in for an unseen opponent team: penalised robots count for nothing.
+_NOBODY = (RobotState(-1, Pose(0.0, 0.0), penalised=True),)
+
+
+def situation_of(perception: Perception, preset: Preset, ball: Point) -> Situation:
+    """The decision core's input, from one robot's perception (own frame)."""
+    own = tuple(_state(preset, r) for r in (perception.me, *perception.teammates))
+    opp = tuple(_state(preset, r) for r in perception.opponents) or _NOBODY
+    bx, by = _clamp(preset, ball.x, ball.y)
+    return Situation(preset.field, preset.decision, Point(bx, by), own, opp, preset.robot_speed)
+
+
+class MdpBrain(TeamBrain):
+    def __init__(self, number: int, preset: Preset, rng: np.random.Generator, body: BodySpec) -> None:
+        super().__init__(number, preset, rng, body)
+        self.maker = DecisionMaker()
+        self._commit: tuple[int, Point] | None = None  # (kick index, ball when chosen)
+        self.last_decision: Decision | None = None
+
+    def play(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
+        d = self.maker.decide(situation_of(perception, self.preset, ball))
+        self.last_decision = d
+        ev = d.kicks
+        b = ev.ball
+        me = perception.me.number
+        role = d.roles.by_id.get(me, Role.POSITIONING)
+        best = ev.best_kick
+        opponent = ev.opponent_kick
+        opp_kick = KickCandidate(opponent.target, opponent.q)
+        if role is Role.KICKER:
+            k = self._chosen(d)
+            kick = ev.kick(k)
+            cmd = approach_and_kick(perception, self.body, b, kick.angle, kick.distance)
+            return cmd, Annotation(
+                "K", _candidates(d), KickCandidate(kick.target, kick.q), opp_kick, mode="kick"
+            )
+        self._commit = None
+        if role is Role.POSITIONING and me in d.positioning:
+            choice = d.positioning[me]
+            t = choice.target
+            heading = math.atan2(b.y - t.y, b.x - t.x)
+            cmd = go_to(perception, self.body, Pose(t.x, t.y, heading))
+            return cmd, Annotation(
+                "P", (), KickCandidate(best.target, best.q), opp_kick, t, choice.mode
+            )
+        act = keep_goal(perception, self.body, self.field, b, (best.angle, best.distance), self.max_kick)
+        if act.clearing:
+            return act.command, Annotation(
+                "G", _candidates(d), KickCandidate(best.target, best.q), opp_kick, act.target, "clear"
+            )
+        return act.command, Annotation(
+            "G", (), KickCandidate(best.target, best.q), opp_kick, act.target, "guard"
+        )
+
+    def _chosen(self, d: Decision) -> int:
+        """The kick to take: the best one, unless the committed one is still as good."""
+        ev = d.kicks
+        if self._commit is not None:
+            k, at = self._commit
+            if at.distance_to(ev.ball) < COMMIT_BALL and ev.q_us[k] >= ev.q_us[ev.best] - COMMIT_Q:
+                return k
+        self._commit = (ev.best, ev.ball)
+        return ev.best
+
+
+def _candidates(d: Decision) -> tuple[KickCandidate, ...]:
+    ev = d.kicks
+    xs = ev.targets[:, 0].tolist()
+    ys = ev.targets[:, 1].tolist()
+    return tuple(KickCandidate(Point(x, y), q) for x, y, q in zip(xs, ys, ev.q_us.tolist(), strict=True))
+
+
+def make_mdp(number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None) -> MdpBrain:
+    return MdpBrain(number, preset, rng, body or BodySpec())

@@ -1,0 +1,59 @@
+"""The teams by name: what the simulator, the CLI and the tournament pick from."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from soccermdp.domain.config import Preset
+from soccermdp.domain.sim.types import BodySpec, Brain
+from soccermdp.domain.teams.chaser import make_chaser
+from soccermdp.domain.teams.dominant import make_dominant
+from soccermdp.domain.teams.mdp import make_mdp
+from soccermdp.domain.teams.priority import make_priority
+from soccermdp.domain.teams.voronoi import make_voronoi
+from soccermdp.errors import InputError
+
+
+class BrainFactory(Protocol):
+    """Makes the brain of robot ``number`` (1 is the goalie); ``body`` defaults to BodySpec()."""
+
+    def __call__(
+        self, number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None
+    ) -> Brain: ...
+
+
+@dataclass(frozen=True, slots=True)
+class TeamSpec:
+    name: str
+    description: str
+    make: BrainFactory
+
+
+_TEAMS: tuple[TeamSpec, ...] = (
+    TeamSpec("mdp", "the paper's integrated MDP framework: decision core for kick, roles and positioning",
+             make_mdp),
+    TeamSpec("chaser", "every field player goes for the ball and shoots at the goal centre", make_chaser),
+    TeamSpec("priority", "prioritised kick objectives shoot > pass > self-pass > clear (Dodds et al. 2006);"
+             " ball-following formation", make_priority),
+    TeamSpec("voronoi", "positioning at weighted centroids of Voronoi cells (Dashti et al. 2006);"
+             " chaser kicking", make_voronoi),
+    TeamSpec("dominant", "positioning for passes inside dominant regions (Nakanishi et al. 2008);"
+             " chaser kicking", make_dominant),
+)
+
+
+def list_teams() -> list[TeamSpec]:
+    """Every registered team, the paper's first."""
+    return list(_TEAMS)
+
+
+def get_team(name: str) -> TeamSpec:
+    """The team called ``name``; an InputError on key "team" otherwise."""
+    for t in _TEAMS:
+        if t.name == name:
+            return t
+    known = ", ".join(t.name for t in _TEAMS)
+    raise InputError("team", f"unknown team {name!r} (known: {known})")

@@ -1,0 +1,139 @@
+"""The mdp team acts on the decision core: its roles, its kick, its positioning targets."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from soccermdp.domain.config import PRESETS
+from soccermdp.domain.decision import Decision, decide
+from soccermdp.domain.frame import Point, Pose, wrap_angle
+from soccermdp.domain.roles import Role
+from soccermdp.domain.sim.types import BodySpec, Perception
+from soccermdp.domain.situation import RobotState, Situation
+from soccermdp.domain.skills.kick import kick_pose
+from soccermdp.domain.skills.motion import to_world
+from soccermdp.domain.teams.mdp import COMMIT_Q, MdpBrain, make_mdp
+from tests.domain.skills.kinematic import Body, perception
+
+PRESET = PRESETS["spl2009"]
+SPEC = BodySpec()
+OPP = [(1, Pose(2.7, 0.1, math.pi)), (2, Pose(1.2, -0.6, 3.0)), (3, Pose(1.6, 1.0, -3.0))]
+
+
+def _view(own: dict[int, Pose], number: int, ball: Point | None) -> Perception:
+    mates = [(n, p) for n, p in own.items() if n != number]
+    return perception(own[number], ball, mates, OPP, number=number)
+
+
+def _decide(own: dict[int, Pose], ball: Point) -> Decision:
+    """The decision core on the same world, built independently of the team code."""
+    s = Situation(
+        PRESET.field, PRESET.decision, ball,
+        tuple(RobotState(n, p, goalie=n == 1) for n, p in sorted(own.items())),
+        tuple(RobotState(n, p, goalie=n == 1) for n, p in OPP),
+        PRESET.robot_speed,
+    )
+    return decide(s)
+
+
+OWN = {1: Pose(-2.7, 0.0, 0.0), 2: Pose(-0.3, 0.4, 0.0), 3: Pose(-1.3, -1.1, 0.3)}
+BALL = Point(0.2, 0.1)
+
+
+def test_roles_are_the_decision_cores() -> None:
+    d = _decide(OWN, BALL)
+    for n in OWN:
+        _, ann = make_mdp(n, PRESET, np.random.default_rng(0)).think(_view(OWN, n, BALL))
+        assert ann.role == d.roles.by_id[n].letter
+    assert d.roles.by_id[2] is Role.KICKER
+    assert d.roles.by_id[3] is Role.POSITIONING
+
+
+def test_kicker_annotates_and_approaches_the_decision_cores_kick() -> None:
+    d = _decide(OWN, BALL)
+    best = d.kicks.best_kick
+    cmd, ann = make_mdp(2, PRESET, np.random.default_rng(0)).think(_view(OWN, 2, BALL))
+    assert ann.chosen_kick is not None
+    assert ann.chosen_kick.target == best.target
+    assert ann.chosen_kick.q == best.q
+    assert len(ann.kicks) == d.kicks.q_us.shape[0]
+    assert [k.q for k in ann.kicks] == d.kicks.q_us.tolist()
+    assert ann.opponent_kick is not None
+    assert ann.opponent_kick.target == d.kicks.opponent_kick.target
+    # it walks towards the ball side of its kick pose
+    goal = kick_pose(SPEC, BALL, best.angle)
+    wx, wy = to_world(OWN[2], cmd.vx, cmd.vy)
+    assert wx * (goal.x - OWN[2].x) + wy * (goal.y - OWN[2].y) > 0.0
+
+
+def test_kicker_kicks_where_the_core_says_when_lined_up() -> None:
+    # lined up for the core's shot from (2.0, 0.2): straight at goal with the longest kick
+    ball = Point(2.0, 0.2)
+    own = dict(OWN)
+    own[2] = kick_pose(SPEC, ball, 0.0)
+    best = _decide(own, ball).kicks.best_kick
+    assert (best.angle, best.distance, best.q) == (0.0, 3.0, 1.0)
+    cmd, ann = make_mdp(2, PRESET, np.random.default_rng(0)).think(_view(own, 2, ball))
+    assert cmd.kick is not None
+    assert cmd.kick.distance == best.distance
+    assert ann.role == "K"
+
+
+def test_kicker_walks_up_and_kicks_the_cores_kick() -> None:
+    """Brain in the loop on a kinematic body: the kick taken is the core's choice."""
+    brain = MdpBrain(2, PRESET, np.random.default_rng(0), SPEC)
+    body = Body(SPEC, OWN[2])
+    own = dict(OWN)
+    t = 0.0
+    for _ in range(400):
+        own[2] = body.pose
+        p = _view(own, 2, BALL)
+        cmd, ann = brain.think(p)
+        if cmd.kick is not None:
+            d = _decide(own, BALL)
+            ev = d.kicks
+            assert ann.chosen_kick is not None
+            chosen = [ann.chosen_kick.target.x, ann.chosen_kick.target.y]
+            k = int(np.flatnonzero((ev.targets == chosen).all(1))[0])
+            kick = ev.kick(k)
+            # the kick taken: the core's best, or a committed one still within COMMIT_Q of it
+            assert ev.q_us[k] >= ev.q_us[ev.best] - COMMIT_Q
+            assert cmd.kick.distance == kick.distance
+            assert abs(wrap_angle(body.pose.theta - kick.angle)) <= 0.1
+        body.run(cmd, BALL, t)
+        t += 0.1
+        if body.kicks:
+            break
+    assert body.kicks
+    assert body.refused == 0
+
+
+def test_positioning_robot_heads_for_the_cores_target() -> None:
+    d = _decide(OWN, BALL)
+    target = d.positioning[3].target
+    cmd, ann = make_mdp(3, PRESET, np.random.default_rng(0)).think(_view(OWN, 3, BALL))
+    assert ann.role == "P"
+    assert ann.positioning_target == target
+    assert ann.mode == d.positioning[3].mode
+    dx, dy = target.x - OWN[3].x, target.y - OWN[3].y
+    wx, wy = to_world(OWN[3], cmd.vx, cmd.vy)
+    assert (wx * dx + wy * dy) / (math.hypot(wx, wy) * math.hypot(dx, dy)) > 0.99
+
+
+def test_unseen_ball_decides_from_the_last_seen_one() -> None:
+    brain = make_mdp(3, PRESET, np.random.default_rng(0))
+    _, seen = brain.think(_view(OWN, 3, BALL))
+    _, unseen = brain.think(_view(OWN, 3, None))
+    assert unseen.positioning_target == seen.positioning_target
+    assert unseen.chosen_kick == seen.chosen_kick
+
+
+def test_goalie_guards_and_annotates_the_teams_kicks() -> None:
+    d = _decide(OWN, BALL)
+    _, ann = make_mdp(1, PRESET, np.random.default_rng(0)).think(_view(OWN, 1, BALL))
+    assert ann.role == "G"
+    assert ann.mode == "guard"
+    assert ann.chosen_kick is not None
+    assert ann.chosen_kick.target == d.kicks.best_kick.target

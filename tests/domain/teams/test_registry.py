@@ -1,0 +1,62 @@
+"""The registry: five teams, unknown names refused by name, brains that think deterministically."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from soccermdp.domain.config import PRESETS
+from soccermdp.domain.frame import Point, Pose
+from soccermdp.domain.sim.types import Annotation, GamePhase, RobotCommand
+from soccermdp.domain.teams.registry import get_team, list_teams
+from soccermdp.errors import InputError
+from tests.domain.skills.kinematic import perception
+
+NAMES = ["mdp", "chaser", "priority", "voronoi", "dominant"]
+OWN = [(1, Pose(-2.7, 0.0, 0.0)), (2, Pose(-0.4, 0.3, 0.2)), (3, Pose(-1.2, -1.0, 0.5))]
+OPP = [(1, Pose(2.7, 0.0, 3.1)), (2, Pose(0.9, -0.2, 3.0)), (3, Pose(1.5, 1.1, -3.0))]
+
+
+def test_lists_all_five_teams() -> None:
+    assert [t.name for t in list_teams()] == NAMES
+    for t in list_teams():
+        assert get_team(t.name) is t
+        assert t.description
+
+
+def test_unknown_team_is_refused_by_name() -> None:
+    with pytest.raises(InputError) as e:
+        get_team("tiki-taka")
+    assert e.value.key == "team"
+    assert "'tiki-taka'" in str(e.value)
+    for name in NAMES:
+        assert name in str(e.value)
+
+
+def _inputs(number: int, t: int) -> object:
+    me = dict(OWN)[number]
+    mates = [(n, p) for n, p in OWN if n != number]
+    ball = None if t % 4 == 3 else Point(0.5 - 0.05 * t, 0.2)
+    phase = GamePhase.READY if t < 2 else GamePhase.PLAYING
+    return perception(me, ball, mates, OPP, number=number, phase=phase, time=0.1 * t)
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_brains_think_deterministically(name: str) -> None:
+    team = get_team(name)
+    preset = PRESETS["spl2009"]
+    runs = []
+    for _ in range(2):
+        brains = {n: team.make(n, preset, np.random.default_rng(7)) for n, _ in OWN}
+        out = []
+        for t in range(8):
+            for n, b in brains.items():
+                cmd, ann = b.think(_inputs(n, t))  # type: ignore[arg-type]
+                assert isinstance(cmd, RobotCommand)
+                assert isinstance(ann, Annotation)
+                assert ann.role in {"G", "K", "P"}
+                out.append((cmd, ann))
+        runs.append(out)
+    assert runs[0] == runs[1]
+    # the goalie is robot 1 in every team
+    assert all(ann.role == "G" for cmd, ann in runs[0][0::3])
