@@ -23,6 +23,9 @@ VALUE_TOLERANCE = 1e-9
 #: Largest grid accepted (cells per layer): keeps memory and time bounded.
 MAX_CELLS = 250_000
 
+#: Longest field side accepted (m): larger is a unit mistake, not a soccer field.
+MAX_FIELD = 1_000.0
+
 
 def _finite_positive(key: str, value: float) -> float:
     if not math.isfinite(value) or value <= 0.0:
@@ -42,6 +45,9 @@ class FieldSpec:
         _finite_positive("field.length", self.length)
         _finite_positive("field.width", self.width)
         _finite_positive("field.goal_width", self.goal_width)
+        for key, v in (("field.length", self.length), ("field.width", self.width)):
+            if v > MAX_FIELD:
+                raise InputError(key, f"{v:g} m is not a soccer field (at most {MAX_FIELD:g} m)")
         if self.goal_width > self.width:
             raise InputError(
                 "field.goal_width",
@@ -79,6 +85,10 @@ class DecisionParams:
             raise InputError("kicks", "the kick set is empty")
         for i, k in enumerate(self.kicks):
             _finite_positive(f"kicks[{i}]", k)
+        # one canonical kick set: ascending, no repeats (kick k has distance index k % n)
+        canonical = tuple(sorted({float(k) for k in self.kicks}))
+        if canonical != self.kicks:
+            object.__setattr__(self, "kicks", canonical)
         if self.angles < 1:
             raise InputError("angles", f"must be a positive integer, got {self.angles!r}")
         if not math.isfinite(self.min_reach) or self.min_reach < 0.0:

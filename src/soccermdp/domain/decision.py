@@ -13,7 +13,7 @@ from soccermdp.domain import kernels, mdp
 from soccermdp.domain.grid import grid_for
 from soccermdp.domain.kicking import KickEvaluation, evaluate_kicks
 from soccermdp.domain.mdp import BallControlValue
-from soccermdp.domain.positioning import KickTerms, PositioningChoice, position_in_team, reach
+from soccermdp.domain.positioning import PositioningChoice, position_in_team, reach
 from soccermdp.domain.roles import Roles, assign_roles
 from soccermdp.domain.situation import Situation
 
@@ -49,12 +49,11 @@ def decide(situation: Situation, start: BallControlValue | None = None) -> Decis
         d_kick = kicker.pose.point.distance_to(ball)
         d_opp = float(kernels.nearest(opp_xy, ball.x, ball.y))
         kicker_speed = situation.speed_of(kicker)
-        terms = KickTerms.of(kicks)
         row = {r.id: k for k, r in enumerate(r for r in situation.own if not r.penalised)}
         for r in roles.positioning:
             rho = reach(d_kick, d_opp, situation.speed_of(r), kicker_speed, params.min_reach)
             positioning[r.id] = position_in_team(
-                f, value, terms, own_xy, row[r.id], rho, float(p_now), opp_xy
+                f, value, kicks, own_xy, row[r.id], rho, float(p_now), opp_xy
             )
     return Decision(situation, roles, value, kicks, positioning, float(p_now))
 

@@ -84,13 +84,20 @@ def _spans(nx: int, ny: int, dx: float, dy: float, r: float) -> tuple[np.ndarray
 
 @lru_cache(maxsize=64)
 def _build(field: FieldSpec, cell: float, r_max: float) -> Grid:
-    nx = round(field.length / cell)
-    ny = round(field.width / cell)
+    fx, fy = field.length / cell, field.width / cell
+    if not (fx * fy <= MAX_CELLS):  # also catches an infinite count (a denormal cell)
+        raise InputError(
+            "cell",
+            f"{cell:g} m on the {field.length:g} x {field.width:g} m field gives {fx * fy:.3g} cells, "
+            f"more than the limit of {MAX_CELLS}",
+        )
+    nx = round(fx)
+    ny = round(fy)
     if nx < 2 or ny < 2:
-        raise InputError("cell", f"{cell} m gives a {nx} x {ny} grid; at least 2 x 2 cells are needed")
+        raise InputError("cell", f"{cell:g} m gives a {nx} x {ny} grid; at least 2 x 2 cells are needed")
     if nx * ny > MAX_CELLS:
         raise InputError(
-            "cell", f"{cell} m gives {nx} x {ny} = {nx * ny} cells, more than the limit of {MAX_CELLS}"
+            "cell", f"{cell:g} m gives {nx} x {ny} = {nx * ny} cells, more than the limit of {MAX_CELLS}"
         )
     dx = field.length / nx
     dy = field.width / ny
@@ -105,7 +112,8 @@ def _build(field: FieldSpec, cell: float, r_max: float) -> Grid:
     reach = r_max + REACH_TOLERANCE
     goal_for = _goal_distance(xs, ys, field.half_length, hg) <= reach
     goal_against = _goal_distance(xs, ys, -field.half_length, hg) <= reach
-    span_di, span_w = _spans(nx, ny, dx, dy, r_max)
+    # a kick longer than the field's diagonal reaches everything: cap it so squares stay finite
+    span_di, span_w = _spans(nx, ny, dx, dy, min(r_max, 2.0 * math.hypot(field.length, field.width)))
     free_for = np.nonzero(~goal_for.all(axis=1))[0]
     free_against = np.nonzero(~goal_against.all(axis=1))[0]
     imax_hi = int(free_for.max()) + 1 if free_for.size else 0

@@ -395,9 +395,12 @@ def position_robot(
     hy: float,
     lattice: np.ndarray,
     segment: int,
-    targets: np.ndarray,
-    fixed: np.ndarray,
-    fixed_q: np.ndarray,
+    kick_targets: np.ndarray,
+    q_us: np.ndarray,
+    q_them: np.ndarray,
+    outcomes: np.ndarray,
+    best: int,
+    worst: int,
     v0: np.ndarray,
     v1: np.ndarray,
     x0: float,
@@ -409,14 +412,26 @@ def position_robot(
 ) -> tuple[float, float, float, int]:
     """Eq. 19 for own robot ``me`` (a row of ``own``): the best candidate and its Q.
 
-    ``targets`` holds x_max and x_min.  A target with ``fixed`` set (goal or
-    out) is worth ``fixed_q`` wherever the robot goes.  Otherwise its value is
-    EV at the target with only this robot moved to the candidate m:
-    p from d = min(nearest other own robot, |m - target|) and the opponents.
-    Among candidates within ``tie`` of the best, the one nearest the robot wins.
+    The kicks are those of :func:`kick_values`; x_max is kick ``best`` (ours),
+    x_min kick ``worst`` (theirs).  A target that is a goal or out is worth its
+    kick's Q wherever the robot goes.  Otherwise its value is EV at the target
+    with only this robot moved to the candidate m: p from
+    d = min(nearest other own robot, |m - target|) and the opponents.  Among
+    candidates within ``tie`` of the best, the one nearest the robot wins.
     """
     cx = own[me, 0]
     cy = own[me, 1]
+    targets = np.empty((2, 2))
+    targets[0, 0] = kick_targets[best, 0]
+    targets[0, 1] = kick_targets[best, 1]
+    targets[1, 0] = kick_targets[worst, 0]
+    targets[1, 1] = kick_targets[worst, 1]
+    fixed = np.empty(2, np.bool_)
+    fixed[0] = outcomes[best] != 0
+    fixed[1] = outcomes[worst] != 0
+    fixed_q = np.empty(2)
+    fixed_q[0] = q_us[best]
+    fixed_q[1] = q_them[worst]
     cand = position_candidates(
         cx, cy, rho, hx, hy, lattice, segment, targets[0, 0], targets[0, 1], targets[1, 0], targets[1, 1]
     )

@@ -19,7 +19,7 @@ import numpy as np
 from soccermdp.domain import kernels
 from soccermdp.domain.config import FieldSpec
 from soccermdp.domain.frame import Point
-from soccermdp.domain.kicking import KickEvaluation, Outcome
+from soccermdp.domain.kicking import KickEvaluation
 from soccermdp.domain.mdp import BallControlValue
 
 #: Rings of the polar candidate lattice (ring k holds 8 k points).
@@ -54,13 +54,17 @@ def _unit_lattice(rings: int) -> np.ndarray:
     return out
 
 
+#: The lattice's rings without its centre (the robot's own place is added first).
+_LATTICE = _unit_lattice(RINGS)[1:]
+
+
 def candidates(field: FieldSpec, robot: Point, rho: float, x_max: Point, x_min: Point) -> np.ndarray:
     """Candidate positions: the robot's own place first, then a polar lattice of
     the reach disk and the segment between the two targets' nearest reachable
     points, all inside the field and within ``rho``."""
     out: np.ndarray = kernels.position_candidates(
         robot.x, robot.y, rho, field.half_length, field.half_width,
-        _unit_lattice(RINGS)[1:], SEGMENT_SAMPLES, x_max.x, x_max.y, x_min.x, x_min.y,
+        _LATTICE, SEGMENT_SAMPLES, x_max.x, x_max.y, x_min.x, x_min.y,
     )
     return out
 
@@ -77,28 +81,10 @@ def reach(
     return max(rho, min_reach)
 
 
-@dataclass(frozen=True, eq=False)
-class KickTerms:
-    """What eq. 19 needs of the two kicks, prepared once per decision."""
-
-    targets: np.ndarray  # rows x_max, x_min
-    fixed: np.ndarray  # target's value does not depend on m (goal or out)
-    fixed_q: np.ndarray  # Q of our best kick, Q of their best kick
-
-    @staticmethod
-    def of(kicks: KickEvaluation) -> KickTerms:
-        b, w = kicks.best, kicks.worst
-        return KickTerms(
-            np.stack((kicks.targets[b], kicks.targets[w])),
-            np.array([kicks.outcomes[b] != Outcome.FIELD, kicks.outcomes[w] != Outcome.FIELD]),
-            np.array([kicks.q_us[b], kicks.q_them[w]]),
-        )
-
-
 def position_in_team(
     field: FieldSpec,
     value: BallControlValue,
-    terms: KickTerms,
+    kicks: KickEvaluation,
     own_xy: np.ndarray,
     me: int,
     rho: float,
@@ -109,12 +95,12 @@ def position_in_team(
     g = value.grid
     x, y, q, n = kernels.position_robot(
         own_xy, me, opp_xy, rho, field.half_length, field.half_width,
-        _unit_lattice(RINGS)[1:], SEGMENT_SAMPLES, terms.targets, terms.fixed, terms.fixed_q,
-        value.own, value.opp, g.xs[0], g.ys[0], g.dx, g.dy, p_now, TIE,
+        _LATTICE, SEGMENT_SAMPLES, kicks.targets, kicks.q_us, kicks.q_them, kicks.outcomes,
+        kicks.best, kicks.worst, value.own, value.opp, g.xs[0], g.ys[0], g.dx, g.dy, p_now, TIE,
     )
-    t = terms.targets
-    d_max = math.hypot(x - t[0, 0], y - t[0, 1])
-    d_min = math.hypot(x - t[1, 0], y - t[1, 1])
+    t = kicks.targets
+    d_max = math.hypot(x - t[kicks.best, 0], y - t[kicks.best, 1])
+    d_min = math.hypot(x - t[kicks.worst, 0], y - t[kicks.worst, 1])
     mode = "attack" if d_max < d_min else "defend"
     return PositioningChoice(Point(float(x), float(y)), float(q), mode, rho, int(n))
 
@@ -136,4 +122,4 @@ def position(
     own = np.empty((others_xy.shape[0] + 1, 2))
     own[0] = (robot.x, robot.y)
     own[1:] = others_xy
-    return position_in_team(field, value, KickTerms.of(kicks), own, 0, rho, p_now, opp_xy)
+    return position_in_team(field, value, kicks, own, 0, rho, p_now, opp_xy)

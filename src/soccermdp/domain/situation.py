@@ -46,27 +46,38 @@ class Situation:
     _opp_xy: np.ndarray = dc_field(init=False, repr=False)
 
     def __post_init__(self) -> None:
-        _check_point("ball", self.ball.x, self.ball.y, self.field)
+        f = self.field
+        lim_x = f.half_length + OUTSIDE_MARGIN
+        lim_y = f.half_width + OUTSIDE_MARGIN
+        b = self.ball
+        # chained comparisons are False for NaN and catch +-inf: one test for "finite and near the field"
+        if not (-lim_x <= b.x <= lim_x and -lim_y <= b.y <= lim_y):
+            _check_point("ball", b.x, b.y, f)
         for team, robots in (("own", self.own), ("opp", self.opp)):
             if len(robots) == 0:
                 raise InputError(team, "the team is empty")
             seen: set[int] = set()
             goalies = 0
+            xy: list[tuple[float, float]] = []
             for k, r in enumerate(robots):
-                key = f"{team}[{k}]"
                 if r.id in seen:
-                    raise InputError(f"{key}.id", f"duplicate robot id {r.id}")
+                    raise InputError(f"{team}[{k}].id", f"duplicate robot id {r.id}")
                 seen.add(r.id)
-                _check_point(f"{key}.pose", r.pose.x, r.pose.y, self.field)
-                if not math.isfinite(r.pose.theta):
-                    raise InputError(f"{key}.pose", "heading must be a finite number")
+                p = r.pose
+                if not (-lim_x <= p.x <= lim_x and -lim_y <= p.y <= lim_y):
+                    _check_point(f"{team}[{k}].pose", p.x, p.y, f)
+                if not math.isfinite(p.theta):
+                    raise InputError(f"{team}[{k}].pose", "heading must be a finite number")
                 if r.speed is not None and (not math.isfinite(r.speed) or r.speed <= 0.0):
-                    raise InputError(f"{key}.speed", f"must be a finite number > 0, got {r.speed!r}")
+                    raise InputError(f"{team}[{k}].speed", f"must be a finite number > 0, got {r.speed!r}")
                 goalies += r.goalie
+                if not r.penalised:
+                    xy.append((p.x, p.y))
             if goalies > 1:
                 raise InputError(team, f"{goalies} robots are marked goalie; a team has at most one")
-        object.__setattr__(self, "_own_xy", _active_xy(self.own))
-        object.__setattr__(self, "_opp_xy", _active_xy(self.opp))
+            arr = np.array(xy, dtype=np.float64).reshape(-1, 2)
+            arr.setflags(write=False)
+            object.__setattr__(self, "_own_xy" if team == "own" else "_opp_xy", arr)
 
     @property
     def own_xy(self) -> np.ndarray:
@@ -91,10 +102,3 @@ def _check_point(key: str, x: float, y: float, f: FieldSpec) -> None:
             f"({x:g}, {y:g}) lies more than {OUTSIDE_MARGIN:g} m outside the "
             f"{f.length:g} x {f.width:g} m field",
         )
-
-
-def _active_xy(robots: tuple[RobotState, ...]) -> np.ndarray:
-    xy = np.array([[r.pose.x, r.pose.y] for r in robots if not r.penalised], dtype=np.float64)
-    xy = xy.reshape(-1, 2)
-    xy.setflags(write=False)
-    return xy

@@ -87,7 +87,8 @@ def _object(key: str, v: Any, allowed: tuple[str, ...]) -> dict[str, Any]:
         raise InputError(key, f"expected an object, got {_type_name(v)}")
     for k in v:
         if k not in allowed:
-            where = f"{key}.{k}" if key else str(k)
+            shown = k if k.isprintable() else repr(k)
+            where = f"{key}.{shown}" if key else shown
             raise InputError(where, f"unknown key (allowed: {', '.join(allowed)})")
     return v
 
