@@ -446,15 +446,15 @@ def position_robot(
             continue
         va[t] = interp(v0, x0, y0, dx, dy, tx, ty)
         vb[t] = interp(v1, x0, y0, dx, dy, tx, ty)
-        best = math.inf
+        closest = math.inf
         for k in range(own.shape[0]):
             if k != me:
                 ex = tx - own[k, 0]
                 ey = ty - own[k, 1]
                 d2 = ex * ex + ey * ey
-                if d2 < best:
-                    best = d2
-        others[t] = math.sqrt(best)
+                if d2 < closest:
+                    closest = d2
+        others[t] = math.sqrt(closest)
         opp_d[t] = nearest(opp, tx, ty)
     m = cand.shape[0]
     q = np.empty(m)
