@@ -176,6 +176,36 @@ def machine() -> str:
     )
 
 
+def measure(cfg: Config, rng: np.random.Generator, seed: int, repeat: int, naive_repeat: int) -> str:
+    """One table row for one configuration."""
+    s = situation(cfg, rng)
+    _build.cache_clear()
+    t = time.perf_counter()
+    g = grid_for(cfg.field, cfg.params)
+    setup_ms = (time.perf_counter() - t) * 1e3
+    gamma = cfg.params.gamma
+    own, opp = s.own_xy, s.opp_xy
+    sol = mdp.solve(g, own, opp, gamma)  # compile / warm caches
+    naive_v, _ = naive_solve(g, own, opp, gamma)
+    err = float(np.max(np.abs(naive_v - np.stack((sol.own, sol.opp)))))
+    assert err < 1e-12, f"{cfg.name}: fast and naive solves differ by {err:g}"
+    naive_ms = median_ms(lambda: naive_solve(g, own, opp, gamma), naive_repeat)
+    cold_ms = median_ms(lambda: mdp.solve(g, own, opp, gamma), repeat)
+    moved = situation(cfg, np.random.default_rng(seed), jitter=0.05)
+    previous = mdp.solve(g, moved.own_xy, moved.opp_xy, gamma)
+    warm_ms = median_ms(lambda: mdp.solve(g, own, opp, gamma, previous), repeat)
+    decide(s)
+    decide_ms = median_ms(lambda: decide(s), repeat)
+    js = situation_json(s)
+    decide_json(js)
+    json_ms = median_ms(lambda: decide_json(js), max(5, repeat // 5))
+    return (
+        f"| {cfg.name:20s} | {g.nx:>3d}x{g.ny:<3d} | {sol.iterations:>6d} | {setup_ms:6.2f} "
+        f"| {naive_ms:8.2f} | {cold_ms:7.3f} | {warm_ms:7.3f} | {decide_ms:7.3f} | {json_ms:7.3f} "
+        f"| {naive_ms / cold_ms:9.0f}x |"
+    )
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=50, help="runs per fast measurement (median)")
@@ -194,33 +224,9 @@ def main() -> int:
     print(header)
     print("|" + "|".join("-" * (len(c)) for c in header.split("|")[1:-1]) + "|")
     for cfg in CONFIGS:
-        s = situation(cfg, rng)
-        _build.cache_clear()
-        t = time.perf_counter()
-        g = grid_for(cfg.field, cfg.params)
-        setup_ms = (time.perf_counter() - t) * 1e3
-        gamma = cfg.params.gamma
-        own, opp = s.own_xy, s.opp_xy
-        sol = mdp.solve(g, own, opp, gamma)  # compile / warm caches
-        naive_v, _ = naive_solve(g, own, opp, gamma)
-        err = float(np.max(np.abs(naive_v - np.stack((sol.own, sol.opp)))))
-        assert err < 1e-12, f"{cfg.name}: fast and naive solves differ by {err:g}"
-        naive_ms = median_ms(lambda: naive_solve(g, own, opp, gamma), args.naive_repeat)
-        cold_ms = median_ms(lambda: mdp.solve(g, own, opp, gamma), args.repeat)
-        moved = situation(cfg, np.random.default_rng(args.seed), jitter=0.05)
-        previous = mdp.solve(g, moved.own_xy, moved.opp_xy, gamma)
-        warm_ms = median_ms(lambda: mdp.solve(g, own, opp, gamma, previous), args.repeat)
-        decide(s)
-        decide_ms = median_ms(lambda: decide(s), args.repeat)
-        js = situation_json(s)
-        decide_json(js)
-        json_ms = median_ms(lambda: decide_json(js), max(5, args.repeat // 5))
-        print(
-            f"| {cfg.name:20s} | {g.nx:>3d}x{g.ny:<3d} | {sol.iterations:>6d} | {setup_ms:6.2f} "
-            f"| {naive_ms:8.2f} | {cold_ms:7.3f} | {warm_ms:7.3f} | {decide_ms:7.3f} | {json_ms:7.3f} "
-            f"| {naive_ms / cold_ms:9.0f}x |"
-        )
-    print(f"\ncold process `soccermdp decide examples/situation.json`: {cold_process_ms(5):.0f} ms (median of 5)")
+        print(measure(cfg, rng, args.seed, args.repeat, args.naive_repeat))
+    cold = cold_process_ms(5)
+    print(f"\ncold process `soccermdp decide examples/situation.json`: {cold:.0f} ms (median of 5)")
     print("fast and naive values agree to 1e-12 on every configuration")
     return 0
 

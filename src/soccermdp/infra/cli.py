@@ -19,7 +19,12 @@ from soccermdp.errors import InputError
 EXIT_USAGE = 2
 
 #: Modules that add a subcommand: each has ``add_parser(subparsers)`` setting ``run``.
-COMMAND_MODULES: tuple[str, ...] = ("soccermdp.infra.robot_cli",)
+COMMAND_MODULES: tuple[str, ...] = (
+    "soccermdp.infra.robot_cli",
+    "soccermdp.infra.match_cli",
+    "soccermdp.infra.tournament.cli",
+    "soccermdp.infra.viewer.cli",
+)
 
 
 def _fail(command: str, message: str) -> NoReturn:

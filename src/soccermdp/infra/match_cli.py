@@ -1,0 +1,226 @@
+"""``soccermdp match`` and ``soccermdp teams``: headless matches from the command line.
+
+Every user mistake (unknown team, field or noise profile, bad duration, bad
+scenario, unwritable log) becomes an :class:`InputError` naming it; ``cli.py``
+prints it on one line and exits 2.  Teams come from
+``soccermdp.domain.teams.registry`` (imported lazily); tests pass their own
+``resolve`` function instead.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Callable, Sequence
+from typing import Any, Protocol
+
+import numpy as np
+
+from soccermdp.domain.config import Preset, preset
+from soccermdp.domain.sim.match import (
+    LocalBrains,
+    MatchConfig,
+    MatchResult,
+    MatchSink,
+    match_streams,
+    run_match,
+)
+from soccermdp.domain.sim.noise import noise_profile
+from soccermdp.domain.sim.scenario import initial_state, parse_scenario, scenario_state
+from soccermdp.domain.sim.spec import MAX_ROBOTS, SimSpec, sim_spec
+from soccermdp.domain.sim.types import Brain, RobotKey, Side
+from soccermdp.errors import InputError
+
+
+class TeamFactory(Protocol):
+    """What the match needs of a registered team (``TeamSpec`` of the registry)."""
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def description(self) -> str: ...
+
+    def make(self, number: int, preset: Preset, rng: np.random.Generator) -> Brain: ...
+
+
+Resolver = Callable[[str], TeamFactory]
+
+
+def registry_teams() -> list[TeamFactory]:
+    """All registered teams (lazy import: the engine does not depend on the teams)."""
+    try:
+        from soccermdp.domain.teams.registry import list_teams
+    except ImportError as exc:
+        raise InputError("teams", f"the team registry is not available ({exc})") from None
+    return list(list_teams())
+
+
+def registry_resolve(name: str) -> TeamFactory:
+    """The registered team called ``name``."""
+    teams = registry_teams()
+    for t in teams:
+        if t.name == name:
+            return t
+    known = ", ".join(sorted(t.name for t in teams))
+    raise InputError("team", f"unknown team {name!r} (known: {known})")
+
+
+def _read_scenario(path: str) -> Any:
+    try:
+        with open(path, encoding="utf-8") as fh:
+            text = fh.read()
+    except FileNotFoundError:
+        raise InputError("--scenario", f"{path}: no such file") from None
+    except IsADirectoryError:
+        raise InputError("--scenario", f"{path}: is a directory, not a file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError("--scenario", f"{path}: cannot read ({exc})") from None
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise InputError("--scenario", f"{path}: invalid JSON at line {exc.lineno}: {exc.msg}") from None
+    except RecursionError:
+        raise InputError("--scenario", f"{path}: JSON nested too deeply") from None
+
+
+def play(args: argparse.Namespace, resolve: Resolver | None = None) -> MatchResult:
+    """Set up and play the match ``args`` describe (raises :class:`InputError` on bad input)."""
+    resolve = resolve if resolve is not None else registry_resolve
+    p = preset(args.field, "--field")
+    noise = noise_profile(args.noise, "--noise")
+    duration = float(args.duration)
+    if not math.isfinite(duration) or duration <= 0.0:
+        raise InputError("--duration", f"must be a positive number of seconds, got {args.duration!r}")
+    if args.robots is not None and not 1 <= args.robots <= MAX_ROBOTS:
+        raise InputError("--robots", f"must be between 1 and {MAX_ROBOTS}, got {args.robots}")
+    if args.seed < 0:
+        raise InputError("--seed", f"must be >= 0, got {args.seed}")
+    scenario = None
+    if args.scenario is not None:
+        try:
+            scenario = parse_scenario(_read_scenario(args.scenario))
+        except InputError as exc:
+            if exc.key.startswith("--scenario"):
+                raise
+            raise InputError(f"--scenario {args.scenario}: {exc.key}", exc.problem) from None
+    n = args.robots
+    if n is None and scenario is not None:
+        sizes = [len(t) for t in (scenario.home, scenario.away) if t is not None]
+        n = max(sizes) if sizes else None
+    spec: SimSpec = sim_spec(p, n)
+    home, away = resolve(args.home), resolve(args.away)
+    config = MatchConfig(spec, noise, duration, args.seed, preset_name=p.name)
+    if scenario is not None:
+        try:
+            start = scenario_state(spec, scenario, duration)
+        except InputError as exc:
+            raise InputError(f"--scenario {args.scenario}: {exc.key}", exc.problem) from None
+        if start.game.clock >= start.game.half_duration:
+            raise InputError(
+                f"--scenario {args.scenario}: clock", "must be less than the half's playing time"
+            )
+    else:
+        start = initial_state(spec, duration)
+    sinks: list[MatchSink] = []
+    if args.log is not None:
+        from soccermdp.infra.matchlog import LogWriter
+
+        try:
+            sinks.append(LogWriter(args.log))
+        except OSError as exc:
+            raise InputError("--log", f"{args.log}: cannot write ({exc.strerror or exc})") from None
+    keys = tuple(r.key for r in start.robots)
+    streams = match_streams(args.seed, keys)
+    brains: dict[RobotKey, Brain] = {}
+    for k in keys:
+        team = home if k.side is Side.HOME else away
+        brains[k] = team.make(k.number, p, streams.brains[k])
+    return run_match(config, start, LocalBrains(brains), sinks, (home.name, away.name), streams)
+
+
+def result_json(r: MatchResult, args: argparse.Namespace) -> dict[str, Any]:
+    return {
+        "home": r.home,
+        "away": r.away,
+        "score": list(r.score),
+        "duration": r.duration,
+        "seed": r.seed,
+        "noise": args.noise,
+        "field": args.field,
+        "sim_time": round(r.sim_time, 3),
+        "goals": [
+            {
+                "t": round(e.time, 3),
+                "side": e.side.value if e.side else None,
+                "own_goal": e.detail == "own_goal",
+            }
+            for e in r.events
+            if e.kind == "goal"
+        ],
+        "log": args.log,
+    }
+
+
+def cmd_match(args: argparse.Namespace, resolve: Resolver | None = None) -> int:
+    r = play(args, resolve)
+    if args.json:
+        json.dump(result_json(r, args), sys.stdout, allow_nan=False)
+        sys.stdout.write("\n")
+    else:
+        print(
+            f"{r.home} {r.score[0]} - {r.score[1]} {r.away}   (home - away; {r.duration:g} s playing time, "
+            f"{r.sim_time:.1f} s simulated, seed {r.seed}, noise {args.noise}, field {args.field})"
+        )
+    return 0
+
+
+def cmd_teams(args: argparse.Namespace) -> int:
+    for t in registry_teams():
+        print(f"{t.name:12s} {t.description}")
+    return 0
+
+
+EXIT_USAGE = 2
+
+
+def guarded(command: str, fn: Callable[[argparse.Namespace], int], args: argparse.Namespace) -> int:
+    """Run ``fn``; a user mistake prints ``soccermdp <command>: error: <what>`` and exits 2."""
+    try:
+        return fn(args)
+    except InputError as exc:
+        message = str(exc).replace("\r", "\\r").replace("\n", "\\n")  # always one line
+        print(f"soccermdp {command}: error: {message}", file=sys.stderr)
+        raise SystemExit(EXIT_USAGE) from None
+
+
+def add_parser(sub: Any) -> None:
+    """Add ``match`` and ``teams`` to the subcommand parser of ``cli.build_parser``."""
+    p = sub.add_parser("match", help="play a headless match and print the result")
+    p.add_argument("--home", required=True, help="home team (see `soccermdp teams`)")
+    p.add_argument("--away", required=True, help="away team")
+    p.add_argument("--seed", type=int, default=0, help="match seed (default 0)")
+    p.add_argument(
+        "--duration", type=float, default=600.0, help="playing time in s, both halves (default 600)"
+    )
+    p.add_argument("--noise", default="perfect", help="noise profile: perfect or realistic (default perfect)")
+    p.add_argument("--field", default="spl2009", help="field preset (default spl2009)")
+    p.add_argument("--robots", type=int, default=None, help="robots per team (default: the preset's)")
+    p.add_argument("--scenario", default=None, help="start from this situation (JSON file)")
+    p.add_argument("--log", default=None, help="write the match log here (gzip'd JSON lines)")
+    p.add_argument("--json", action="store_true", help="print the result as one JSON object")
+    p.set_defaults(run=lambda a: guarded("match", cmd_match, a))
+    p = sub.add_parser("teams", help="list the registered teams")
+    p.set_defaults(run=lambda a: guarded("teams", cmd_teams, a))
+
+
+def main(argv: Sequence[str], resolve: Resolver) -> int:
+    """``soccermdp match ...`` with a custom team resolver (tests, scripts)."""
+    from soccermdp.infra.cli import build_parser
+
+    args = build_parser().parse_args(list(argv))
+    if args.command != "match":
+        return int(args.run(args))
+    return guarded("match", lambda a: cmd_match(a, resolve), args)

@@ -1,0 +1,247 @@
+"""The match log: gzip'd JSON lines, written as the match runs (format: ``docs/log-format.md``).
+
+The writer is a :class:`~soccermdp.domain.sim.match.MatchSink`.  It buffers
+lines and hands them to gzip with ``Z_SYNC_FLUSH`` about every simulated
+second, so a crash loses at most the last second and everything before it
+decompresses.  The output is byte-identical for identical matches: the gzip
+header carries no file name and no time stamp, floats are rounded to 0.1 mm.
+
+The reader tolerates a truncated file: it returns every complete line.
+"""
+
+from __future__ import annotations
+
+import gzip
+import io
+import json
+import zlib
+from collections.abc import Sequence
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import IO, Any
+
+from soccermdp import __version__
+from soccermdp.domain.sim.match import Decision, MatchHeader, MatchResult
+from soccermdp.domain.sim.state import Event, SimState
+from soccermdp.domain.sim.types import Annotation, KickCandidate
+
+FORMAT = "soccermdp-match-log"
+VERSION = 1
+_DIGITS = 4
+
+
+def _r(v: float) -> float:
+    return round(v, _DIGITS)
+
+
+def _cand(c: KickCandidate | None, s: float) -> list[float] | None:
+    if c is None:
+        return None
+    return [_r(s * c.target.x), _r(s * c.target.y), _r(c.q)]
+
+
+def annotation_json(a: Annotation, sign: float) -> dict[str, Any]:
+    """An annotation in the world frame (``sign`` -1 mirrors a team frame that attacks -x)."""
+    out: dict[str, Any] = {"role": a.role}
+    if a.kicks:
+        out["kicks"] = [[_r(sign * c.target.x), _r(sign * c.target.y), _r(c.q)] for c in a.kicks]
+    if a.chosen_kick is not None:
+        out["kick"] = _cand(a.chosen_kick, sign)
+    if a.opponent_kick is not None:
+        out["opp_kick"] = _cand(a.opponent_kick, sign)
+    if a.positioning_target is not None:
+        out["target"] = [_r(sign * a.positioning_target.x), _r(sign * a.positioning_target.y)]
+    if a.mode is not None:
+        out["mode"] = a.mode
+    return out
+
+
+def header_json(h: MatchHeader) -> dict[str, Any]:
+    c = h.config
+    spec = c.spec
+    return {
+        "type": "header",
+        "format": FORMAT,
+        "version": VERSION,
+        "package": __version__,
+        "home": h.home,
+        "away": h.away,
+        "seed": c.seed,
+        "options": {
+            "field": c.preset_name,
+            "robots": spec.robots_per_team,
+            "duration": c.duration,
+            "noise": c.noise.name,
+            "decision_period": c.decision_period,
+            "frame_period": c.frame_period,
+            "physics_hz": spec.physics_hz,
+        },
+        "field": {
+            "length": spec.field.length,
+            "width": spec.field.width,
+            "goal_width": spec.field.goal_width,
+            "border": spec.border,
+            "goal_depth": spec.goal_depth,
+            "kicks": list(spec.kicks),
+            "robot_radius": spec.body.radius,
+            "ball_radius": spec.ball.radius,
+        },
+        "noise": {
+            "perception": {f.name: getattr(c.noise.perception, f.name) for f in fields(c.noise.perception)},
+            "actuation": {f.name: getattr(c.noise.actuation, f.name) for f in fields(c.noise.actuation)},
+        },
+        "robots": [[k.side.value, k.number] for k in h.robots],
+    }
+
+
+def frame_json(s: SimState) -> dict[str, Any]:
+    g, b = s.game, s.ball
+    return {
+        "type": "frame",
+        "t": _r(s.time),
+        "phase": g.phase.value,
+        "half": g.half,
+        "clock": _r(g.clock),
+        "score": [g.score_home, g.score_away],
+        "ball": [_r(b.x), _r(b.y), _r(b.vx), _r(b.vy)],
+        "robots": [[_r(r.x), _r(r.y), _r(r.theta), 1 if r.kick_left > 0.0 else 0] for r in s.robots],
+    }
+
+
+def event_json(e: Event) -> dict[str, Any]:
+    out: dict[str, Any] = {"type": "event", "t": _r(e.time), "kind": e.kind}
+    if e.side is not None:
+        out["side"] = e.side.value
+    if e.number is not None:
+        out["number"] = e.number
+    if e.x is not None and e.y is not None:
+        out["x"], out["y"] = _r(e.x), _r(e.y)
+    if e.detail:
+        out["detail"] = e.detail
+    return out
+
+
+def decisions_json(t: float, ds: Sequence[Decision]) -> dict[str, Any]:
+    robots = []
+    for d in ds:
+        c = d.command
+        rec = annotation_json(d.annotation, d.sign)
+        rec["robot"] = [d.key.side.value, d.key.number]
+        rec["cmd"] = [_r(c.vx), _r(c.vy), _r(c.omega), None if c.kick is None else _r(c.kick.distance)]
+        robots.append(rec)
+    return {"type": "decisions", "t": _r(t), "robots": robots}
+
+
+class LogWriter:
+    """A match sink writing the log to ``path`` (opened at once, so a bad path fails before the match)."""
+
+    def __init__(self, path: str | Path, compresslevel: int = 6) -> None:
+        self.path = Path(path)
+        self._raw: IO[bytes] = open(self.path, "wb")  # noqa: SIM115 - closed in finish/close
+        self._gz = gzip.GzipFile(
+            filename="", mode="wb", fileobj=self._raw, mtime=0, compresslevel=compresslevel
+        )
+        self._lines: list[str] = []
+        self._closed = False
+
+    def _add(self, obj: dict[str, Any]) -> None:
+        self._lines.append(json.dumps(obj, separators=(",", ":"), allow_nan=False))
+
+    def start(self, header: MatchHeader) -> None:
+        self._add(header_json(header))
+        self.flush()
+
+    def frame(self, state: SimState) -> None:
+        self._add(frame_json(state))
+
+    def events(self, events: Sequence[Event]) -> None:
+        for e in events:
+            self._add(event_json(e))
+
+    def decisions(self, time: float, decisions: Sequence[Decision]) -> None:
+        self._add(decisions_json(time, decisions))
+
+    def flush(self) -> None:
+        if self._lines:
+            self._gz.write(("\n".join(self._lines) + "\n").encode())
+            self._lines.clear()
+        self._gz.flush(zlib.Z_SYNC_FLUSH)
+        self._raw.flush()
+
+    def finish(self, result: MatchResult) -> None:
+        self._add(
+            {
+                "type": "end",
+                "score": list(result.score),
+                "sim_time": _r(result.sim_time),
+                "duration": result.duration,
+            }
+        )
+        self.close()
+
+    def close(self) -> None:
+        if self._closed:
+            return
+        self._closed = True
+        if self._lines:
+            self._gz.write(("\n".join(self._lines) + "\n").encode())
+            self._lines.clear()
+        self._gz.close()
+        self._raw.close()
+
+
+@dataclass
+class MatchLog:
+    """A log as read back: one list per line type, in file order."""
+
+    header: dict[str, Any] | None = None
+    frames: list[dict[str, Any]] = field(default_factory=list)
+    events: list[dict[str, Any]] = field(default_factory=list)
+    decisions: list[dict[str, Any]] = field(default_factory=list)
+    end: dict[str, Any] | None = None
+    #: False when the file stopped early (crash, copy in progress, corrupt tail).
+    complete: bool = False
+
+
+def _decompress(raw: IO[bytes]) -> tuple[bytes, bool]:
+    d = zlib.decompressobj(16 + zlib.MAX_WBITS)
+    out = io.BytesIO()
+    ok = True
+    while chunk := raw.read(1 << 16):
+        try:
+            out.write(d.decompress(chunk))
+        except zlib.error:
+            ok = False
+            break
+        if d.eof:
+            break
+    return out.getvalue(), ok and d.eof
+
+
+def read_log(path: str | Path) -> MatchLog:
+    """Every complete line of the log at ``path`` (a truncated file gives what is there)."""
+    with open(path, "rb") as raw:
+        data, whole = _decompress(raw)
+    log = MatchLog()
+    lines = data.split(b"\n")
+    if lines and lines[-1] != b"":
+        whole = False
+    for line in lines[:-1]:
+        try:
+            obj = json.loads(line)
+        except (json.JSONDecodeError, UnicodeDecodeError):
+            whole = False
+            break
+        kind = obj.get("type") if isinstance(obj, dict) else None
+        if kind == "header":
+            log.header = obj
+        elif kind == "frame":
+            log.frames.append(obj)
+        elif kind == "event":
+            log.events.append(obj)
+        elif kind == "decisions":
+            log.decisions.append(obj)
+        elif kind == "end":
+            log.end = obj
+    log.complete = whole and log.end is not None
+    return log
