@@ -34,3 +34,26 @@ def echo(number: int, preset: Preset, rng: np.random.Generator) -> Echo:
 
 def sleepy(number: int, preset: Preset, rng: np.random.Generator) -> Sleepy:
     return Sleepy(number)
+
+
+class Walker:
+    """Walks straight ahead at 0.2 m/s from the first answer on."""
+
+    def think(self, perception: Perception) -> tuple[RobotCommand, Annotation]:
+        return RobotCommand(vx=0.2), Annotation(role="P")
+
+
+class SlowWalker(Walker):
+    """Like Walker, but every thought takes 200 ms of wall time."""
+
+    def think(self, perception: Perception) -> tuple[RobotCommand, Annotation]:
+        time.sleep(0.2)
+        return super().think(perception)
+
+
+def walker(number: int, preset: Preset, rng: np.random.Generator) -> Walker:
+    return Walker()
+
+
+def slow_walker(number: int, preset: Preset, rng: np.random.Generator) -> SlowWalker:
+    return SlowWalker()

@@ -29,6 +29,7 @@ from numba import njit
 # numba's own typing of these kernels is the contract; mypy sees plain functions.
 
 _SNAP = 1e-9  # a point this close (in cells) to a centre uses that centre exactly
+_TINY = 1e-280  # below this a squared distance has lost precision to underflow
 
 
 @njit(cache=True, inline="always")
@@ -70,6 +71,13 @@ def nearest(xy: np.ndarray, x: float, y: float) -> float:
         d = dx * dx + dy * dy
         if d < best:
             best = d
+    if best < _TINY:  # squares of sub-1e-150 m distances underflow: measure again, exactly
+        best = math.inf
+        for k in range(xy.shape[0]):
+            d = math.hypot(x - xy[k, 0], y - xy[k, 1])
+            if d < best:
+                best = d
+        return best
     return math.sqrt(best)
 
 

@@ -156,7 +156,7 @@ def parse_situation(obj: Any) -> Situation:
         kicks = defaults.kicks
     angles = _integer("angles", o["angles"]) if "angles" in o else defaults.angles
     if angles > MAX_ANGLES:
-        raise InputError("angles", f"{angles} directions; at most {MAX_ANGLES}")
+        raise InputError("angles", f"{float(angles):.3g} directions; at most {MAX_ANGLES}")
     min_reach = _number("min_reach", o["min_reach"]) if "min_reach" in o else defaults.min_reach
     params = DecisionParams(cell, gamma, kicks, angles, min_reach)
     bx, by = _numbers("ball", o["ball"], 2, "[x, y]")

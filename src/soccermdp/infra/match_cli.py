@@ -20,6 +20,7 @@ import numpy as np
 
 from soccermdp.domain.config import Preset, preset
 from soccermdp.domain.sim.match import (
+    BrainPool,
     LocalBrains,
     MatchConfig,
     MatchResult,
@@ -134,11 +135,90 @@ def play(args: argparse.Namespace, resolve: Resolver | None = None) -> MatchResu
             raise InputError("--log", f"{args.log}: cannot write ({exc.strerror or exc})") from None
     keys = tuple(r.key for r in start.robots)
     streams = match_streams(args.seed, keys)
-    brains: dict[RobotKey, Brain] = {}
-    for k in keys:
-        team = home if k.side is Side.HOME else away
-        brains[k] = team.make(k.number, p, streams.brains[k])
-    return run_match(config, start, LocalBrains(brains), sinks, (home.name, away.name), streams)
+    remote = getattr(args, "processes", False) or getattr(args, "remote_robots", False)
+    realtime = getattr(args, "realtime", False)
+    if realtime and not remote:
+        raise InputError(
+            "--realtime", "needs --processes (or --remote-robots): robots in their own processes"
+        )
+    pool: BrainPool
+    if remote:
+        pool = _remote_pool(args, keys, (home.name, away.name), p.name, config)
+    else:
+        brains: dict[RobotKey, Brain] = {}
+        for k in keys:
+            team = home if k.side is Side.HOME else away
+            brains[k] = team.make(k.number, p, streams.brains[k])
+        pool = LocalBrains(brains)
+    closers: list[Callable[[], None]] = []
+    try:
+        if realtime:
+            from soccermdp.infra.viewer.pacing import Pacer
+
+            sinks.append(_PacingSink(Pacer(1.0)))
+        if getattr(args, "view", False):
+            from soccermdp.infra.viewer import start_live_viewer
+
+            viewer = start_live_viewer(port=args.port)
+            closers.append(viewer.close)
+            print(f"soccermdp match: viewer at {viewer.url}", file=sys.stderr, flush=True)
+            sinks.append(viewer.sink)  # last: its frame() blocks to keep the page's pace
+        return run_match(config, start, pool, sinks, (home.name, away.name), streams)
+    finally:
+        for close in closers:
+            close()
+        pool.close()  # idempotent: run_match closes it when it finishes
+
+
+class _PacingSink:
+    """Keeps a match at 1x the wall clock (real-time mode)."""
+
+    def __init__(self, pacer: Any) -> None:
+        self.pacer = pacer
+
+    def start(self, header: Any) -> None: ...
+
+    def frame(self, state: Any) -> None:
+        self.pacer.wait(state.time)
+
+    def events(self, events: Any) -> None: ...
+
+    def decisions(self, time: float, decisions: Any) -> None: ...
+
+    def flush(self) -> None: ...
+
+    def finish(self, result: Any) -> None:
+        self.pacer.close()
+
+
+def _remote_pool(
+    args: argparse.Namespace,
+    keys: tuple[RobotKey, ...],
+    names: tuple[str, str],
+    preset_name: str,
+    config: MatchConfig,
+) -> BrainPool:
+    from soccermdp.infra.process_match import remote_team_pool
+    from soccermdp.infra.remote_brains import Timing
+
+    for key in ("think_timeout", "cpu_factor"):
+        v = getattr(args, key)
+        if not math.isfinite(v) or v < 0.0 or (key == "think_timeout" and v == 0.0):
+            raise InputError(f"--{key.replace('_', '-')}", f"must be a finite number > 0, got {v!r}")
+    if not 0 <= args.robot_port < 65536:
+        raise InputError("--robot-port", f"{args.robot_port} is not a TCP port")
+    return remote_team_pool(
+        keys,
+        {Side.HOME: names[0], Side.AWAY: names[1]},
+        preset_name,
+        args.seed,
+        Timing(args.think_timeout, args.cpu_factor),
+        config.decision_period,
+        args.robot_host,
+        args.robot_port,
+        launch=not args.remote_robots,
+        realtime=args.realtime,
+    )
 
 
 def result_json(r: MatchResult, args: argparse.Namespace) -> dict[str, Any]:
@@ -211,6 +291,27 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--scenario", default=None, help="start from this situation (JSON file)")
     p.add_argument("--log", default=None, help="write the match log here (gzip'd JSON lines)")
     p.add_argument("--json", action="store_true", help="print the result as one JSON object")
+    p.add_argument("--view", action="store_true", help="serve the live viewer and print its URL")
+    p.add_argument("--port", type=int, default=0, help="viewer port (default: any free port)")
+    p.add_argument(
+        "--processes", action="store_true", help="every robot thinks in its own OS process, over sockets"
+    )
+    p.add_argument(
+        "--remote-robots",
+        action="store_true",
+        help="like --processes, but launch nothing: print how to start each robot (e.g. elsewhere)",
+    )
+    p.add_argument("--robot-host", default="127.0.0.1", help="robot server address (default 127.0.0.1)")
+    p.add_argument("--robot-port", type=int, default=0, help="robot server port (default: any free port)")
+    p.add_argument(
+        "--realtime", action="store_true", help="wall-clock timing: commands take effect when they arrive"
+    )
+    p.add_argument(
+        "--cpu-factor", type=float, default=1.0, help="lock-step: simulated s charged per s of thinking (1)"
+    )
+    p.add_argument(
+        "--think-timeout", type=float, default=1.0, help="lock-step: longest wait for a robot's answer, s (1)"
+    )
     p.set_defaults(run=lambda a: guarded("match", cmd_match, a))
     p = sub.add_parser("teams", help="list the registered teams")
     p.set_defaults(run=lambda a: guarded("teams", cmd_teams, a))

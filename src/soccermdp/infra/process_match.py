@@ -18,28 +18,38 @@ from typing import IO
 
 import numpy as np
 
-from soccermdp.domain.sim.types import RobotKey, Side
+from soccermdp.domain.sim.types import Annotation, Perception, RobotCommand, RobotKey, Side
 from soccermdp.errors import InputError
-from soccermdp.infra.remote_brains import RemoteBrains, Timing, launch_robot
+from soccermdp.infra.remote_brains import RealtimeBrains, RemoteBrains, Timing, launch_robot
 from soccermdp.infra.robot_server import RobotServer, ServerConfig, new_token
 
 
-class ProcessPool(RemoteBrains):
-    """A :class:`RemoteBrains` that also owns the robot processes it launched."""
+class ProcessPool:
+    """A remote brain pool that also owns the robot processes it launched."""
 
     def __init__(
         self,
-        server: RobotServer,
-        timing: Timing,
+        inner: RemoteBrains,
         processes: list[subprocess.Popen[bytes]],
         stderr_files: list[IO[bytes]],
     ) -> None:
-        super().__init__(server, timing)
+        self.inner = inner
+        self.server = inner.server
         self.processes = processes
         self.stderr_files = stderr_files
 
+    def think(self, requests: Sequence[tuple[RobotKey, Perception]]) -> list[tuple[RobotCommand, Annotation]]:
+        return self.inner.think(requests)
+
+    def delays(self) -> list[float]:
+        return self.inner.delays()
+
+    @property
+    def think_times(self) -> dict[RobotKey, list[float]]:
+        return self.inner.think_times
+
     def close(self) -> None:
-        super().close()  # the server says bye: robot processes exit on their own
+        self.inner.close()  # the server says bye: robot processes exit on their own
         deadline = time.monotonic() + 5.0
         for p in self.processes:
             try:
@@ -71,16 +81,19 @@ def remote_team_pool(
     port: int = 0,
     launch: bool = True,
     join_timeout: float = 60.0,
+    realtime: bool = False,
 ) -> ProcessPool:
     """Serve the match's robots and (by default) launch a process for each of them."""
     tokens = {Side.HOME: new_token(), Side.AWAY: new_token()}
     welcome = {
         "preset": preset_name,
         "decision_period": decision_period,
-        "timing": "lockstep",
+        "timing": "realtime" if realtime else "lockstep",
         "seeds": robot_seeds(seed, keys),
     }
-    server = RobotServer(set(keys), tokens, welcome, ServerConfig(host=host, port=port))
+    server = RobotServer(
+        set(keys), tokens, welcome, ServerConfig(host=host, port=port, late_answers=realtime)
+    )
     try:
         bound_host, bound_port = server.start()
     except OSError as exc:
@@ -121,4 +134,5 @@ def remote_team_pool(
         raise InputError(
             "--processes", f"robots {', '.join(missing)} did not join within {join_timeout:g} s{detail}"
         )
-    return ProcessPool(server, timing, processes, errs)
+    inner = RealtimeBrains(server, timing) if realtime else RemoteBrains(server, timing)
+    return ProcessPool(inner, processes, errs)

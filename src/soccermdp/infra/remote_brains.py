@@ -76,6 +76,39 @@ class RemoteBrains:
         self.server.stop()
 
 
+class RealtimeBrains(RemoteBrains):
+    """Real time: post the perceptions and use whatever answers have arrived.
+
+    Called at every decision instant of a match paced to the wall clock: the
+    answers that arrived since the last instant take effect now, so a robot
+    that thinks longer than a decision period acts late (and on old news).
+    """
+
+    def think(self, requests: Sequence[tuple[RobotKey, Perception]]) -> list[tuple[RobotCommand, Annotation]]:
+        arrived = self.server.poll()
+        self.seq += 1
+        self.server.post(dict(requests), self.seq)
+        out: list[tuple[RobotCommand, Annotation]] = []
+        for key, _ in requests:
+            r = arrived.get(key)
+            if r is not None:
+                self._last[key] = (r.command, r.annotation)
+                self._missed[key] = 0
+                self.think_times.setdefault(key, []).append(r.think_time)
+                out.append((r.command, r.annotation))
+                continue
+            missed = self._missed.get(key, 0) + 1
+            self._missed[key] = missed
+            last = self._last.get(key)
+            # the previous instant's answer may still be on its way: keep going, then stop
+            if last is not None and missed <= 2:
+                out.append(last)
+            else:
+                out.append((STAND, last[1] if last is not None else Annotation(role="?")))
+        self._delays = [0.0] * len(requests)
+        return out
+
+
 def launch_robot(
     host: str,
     port: int,

@@ -43,6 +43,9 @@ class ServerConfig:
     max_errors: int = 50
     #: Messages per second a connection may send before it is closed as a flood.
     max_rate: int = 2000
+    #: Real time: accept an answer to an older perception if it is newer than the last one
+    #: accepted (a slow robot is late, not silent).  Lock-step: only the newest counts.
+    late_answers: bool = False
 
 
 @dataclass(frozen=True, slots=True)
@@ -107,6 +110,7 @@ class RobotServer:
         self._observers: set[_Conn] = set()
         self._all: set[_Conn] = set()
         self._outstanding: dict[RobotKey, tuple[int, float]] = {}  # seq, wall time sent
+        self._posted: dict[RobotKey, dict[int, float]] = {}  # recent seqs -> wall time sent
         self._waiting: dict[RobotKey, asyncio.Future[Reply]] = {}
         self._arrived: dict[RobotKey, Reply] = {}
         self._joined = threading.Condition()
@@ -219,6 +223,10 @@ class RobotServer:
             if c is None:
                 continue
             self._outstanding[key] = (seq, now)
+            recent = self._posted.setdefault(key, {})
+            recent[seq] = now
+            if len(recent) > 64:
+                del recent[min(recent)]
             self._write(
                 c,
                 protocol.encode(
@@ -406,12 +414,17 @@ class RobotServer:
             raise ProtocolError("read_only", "observers cannot send commands")
         seq = msg.get("seq")
         out = self._outstanding.get(c.robot)
+        recent = self._posted.get(c.robot, {})
+        if self.config.late_answers and isinstance(seq, int) and not isinstance(seq, bool) and seq in recent:
+            out = (seq, recent[seq])
         if out is None or seq != out[0]:
             raise ProtocolError("stale", f"command for seq {seq!r}, expected {out[0] if out else None}")
         command = protocol.command_from(msg.get("command"))
         annotation = protocol.annotation_from(msg.get("annotation"))
         reply = Reply(out[0], command, annotation, time.perf_counter() - out[1])
-        del self._outstanding[c.robot]
+        self._outstanding.pop(c.robot, None)
+        for old in [s for s in recent if s <= out[0]]:
+            del recent[old]  # an answer to an even older perception is stale from now on
         f = self._waiting.pop(c.robot, None)
         if f is not None and not f.done():
             f.set_result(reply)

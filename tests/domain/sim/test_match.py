@@ -5,6 +5,8 @@ from __future__ import annotations
 import itertools
 from collections.abc import Sequence
 
+import pytest
+
 from soccermdp.domain.sim.match import LocalBrains, MatchConfig, run_match
 from soccermdp.domain.sim.noise import PERFECT
 from soccermdp.domain.sim.spec import SimSpec
@@ -49,9 +51,14 @@ class Delayed(LocalBrains):
     def __init__(self, brains: dict[RobotKey, Counting], delay: float) -> None:
         super().__init__(brains)
         self.delay = delay
+        self.asked = 0
 
     def delays(self) -> list[float]:
-        return [self.delay] * len(self.brains)
+        return [self.delay] * self.asked
+
+    def think(self, requests: Sequence[tuple[RobotKey, Perception]]) -> list[tuple[RobotCommand, Annotation]]:
+        self.asked = len(requests)
+        return super().think(requests)
 
 
 def start(spec: SimSpec) -> SimState:
@@ -81,3 +88,13 @@ def test_think_delay_postpones_the_command(spec: SimSpec) -> None:
     x_late = [f.robots[0].x for f in late.states]
     assert x_plain[1] > x_late[1] > -1.0  # the delayed robot started 5 ticks later
     assert x_plain[3] - x_late[3] > 0.0
+
+
+def test_a_robot_that_thinks_longer_than_a_period_is_not_asked_while_busy(spec: SimSpec) -> None:
+    s = start(spec)
+    key = s.robots[0].key
+    brain = Counting(speed=0.0)
+    config = MatchConfig(spec, PERFECT, 2.0, 0, decision_period=0.1)
+    run_match(config, s, Delayed({key: brain}, 0.25), [])
+    # asked at 0.0, answer effective at 0.25; next free decision instant is 0.3, and so on
+    assert brain.times[:4] == pytest.approx([0.0, 0.3, 0.6, 0.9])

@@ -116,8 +116,10 @@ class BrainPool(Protocol):
 
     A pool may also have ``delays() -> list[float]``: the simulated seconds,
     per request of the last ``think``, before each answer takes effect (its
-    thinking time; at most one decision period is charged).  Until then the
-    robot keeps executing its previous command.
+    thinking time).  Until then the robot keeps executing its previous
+    command, and it is busy: a robot still thinking at a decision instant is
+    not asked again (a brain that needs 250 ms per thought decides at most
+    every 300 ms with a 100 ms period, as it would on a real robot).
     """
 
     def think(
@@ -176,11 +178,15 @@ def match_streams(seed: int, robots: Sequence[RobotKey]) -> MatchStreams:
     )
 
 
-def _delay_ticks(delay: float, hz: int, limit: int) -> int:
-    """A think delay (s) in whole physics ticks, at most one decision period."""
+#: Longest think delay charged (s): a brain that hangs longer is simply absent meanwhile.
+MAX_THINK_DELAY = 10.0
+
+
+def _delay_ticks(delay: float, hz: int) -> int:
+    """A think delay (s) in whole physics ticks (rounded up; at most MAX_THINK_DELAY)."""
     if not math.isfinite(delay) or delay <= 0.0:
         return 0
-    return min(limit, math.ceil(delay * hz - 1e-9))
+    return math.ceil(min(delay, MAX_THINK_DELAY) * hz - 1e-9)
 
 
 def run_match(
@@ -219,6 +225,7 @@ def run_match(
     commands: dict[RobotKey, RobotCommand] | None = None
     delays_of = getattr(brains, "delays", None)  # optional: a pool that charges thinking time
     pending: dict[int, dict[RobotKey, RobotCommand]] = {}  # tick -> commands taking effect then
+    busy: dict[RobotKey, int] = {}  # robot -> tick at which its current thought takes effect
     while True:
         rel = state.tick - t0
         if rel % fticks == 0 or state.finished:
@@ -230,18 +237,21 @@ def run_match(
             history.append(state)
             requests = []
             for i, k in enumerate(keys):
+                if busy and busy.get(k, -1) > state.tick:
+                    continue  # still thinking about an earlier perception
                 p, memory[i] = perceiver.perceive(history, k, per_rngs[i], memory[i])
                 requests.append((k, p))
             answers = brains.think(requests)
-            delays = list(delays_of()) if callable(delays_of) else [0.0] * len(keys)
+            delays = list(delays_of()) if callable(delays_of) else [0.0] * len(requests)
             commands = {}
             decisions = []
             for i, ((k, _), (cmd, ann)) in enumerate(zip(requests, answers, strict=True)):
-                lag = _delay_ticks(delays[i], spec.physics_hz, dticks)
+                lag = _delay_ticks(delays[i], spec.physics_hz)
                 if lag == 0:
                     commands[k] = cmd
                 else:
                     pending.setdefault(state.tick + lag, {})[k] = cmd
+                    busy[k] = state.tick + lag
                 decisions.append(Decision(k, cmd, ann, 1.0 if state.attacks_positive_x(k.side) else -1.0))
             for s in sinks:
                 s.decisions(state.time, decisions)

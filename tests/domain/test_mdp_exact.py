@@ -1,0 +1,177 @@
+"""The value-iteration solver against the brute-force reference, to 1e-9.
+
+Both run Jacobi sweeps from V = 0 and stop at the first sweep whose largest
+change is below 1e-9, so their iterates agree to rounding (~1e-12).  Against
+the exact fixed point (the reference iterated to 1e-13) the solver may be off
+by its stopping error, at most gamma / (1 - gamma) times its last change.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from soccermdp.domain import mdp
+from soccermdp.domain.grid import grid_for
+from soccermdp.domain.mdp import BallControlValue
+from tests import strategies as strat
+from tests.domain import reference as ref
+
+EXACT = 1e-9
+
+
+def solve_case(c: strat.Case) -> BallControlValue:
+    s = strat.to_situation(c)
+    return mdp.solve(grid_for(s.field, s.params), s.own_xy, s.opp_xy, s.params.gamma)
+
+
+def ref_solve(c: strat.Case, tol: float = ref.VALUE_TOL) -> ref.Value:
+    g = ref.make_grid(strat.ref_field(c.field), c.params.cell)
+    return ref.value_iteration(
+        g, max(c.params.kicks), c.params.gamma, strat.on_field_xy(c.own), strat.on_field_xy(c.opp), tol
+    )
+
+
+def random_case(
+    rng: np.random.Generator, f: strat.FieldCase, cell: float, kicks: tuple[float, ...], gamma: float
+) -> strat.Case:
+    hx, hy = f.length / 2, f.width / 2
+
+    def team(n: int) -> tuple[strat.RobotCase, ...]:
+        return tuple(
+            strat.RobotCase(k + 1, float(rng.uniform(-hx, hx)), float(rng.uniform(-hy, hy)), goalie=k == 0)
+            for k in range(n)
+        )
+
+    ball = (float(rng.uniform(-hx, hx)), float(rng.uniform(-hy, hy)))
+    n_own, n_opp = (int(n) for n in rng.integers(1, 5, size=2))
+    return strat.Case(f, strat.ParamsCase(cell, gamma, kicks, 8), ball, team(n_own), team(n_opp))
+
+
+FIELDS = [
+    (strat.FieldCase(6.0, 4.0, 1.4), 0.5),
+    (strat.FieldCase(6.0, 4.0, 1.4), 0.37),  # 16 x 11 cells of 0.375 x 0.364 m
+    (strat.FieldCase(9.0, 6.0, 1.5), 0.75),
+    (strat.FieldCase(4.0, 2.5, 0.6), 0.3),  # 13 x 8
+]
+KICK_SETS = [(0.75, 1.5, 2.25, 3.0), (0.8,), (1.1, 0.55), (5.0,)]
+
+
+@pytest.mark.parametrize(("f", "cell"), FIELDS)
+@pytest.mark.parametrize("kicks", KICK_SETS)
+def test_values_equal_reference_on_fixed_fields(
+    f: strat.FieldCase, cell: float, kicks: tuple[float, ...]
+) -> None:
+    rng = np.random.default_rng(abs(hash((f.length, cell, kicks))) % 2**32)
+    for _ in range(2):
+        c = random_case(rng, f, cell, kicks, float(rng.choice([0.9, 0.7])))
+        v = solve_case(c)
+        r = ref_solve(c)
+        np.testing.assert_allclose(v.own, r.own, rtol=0, atol=EXACT)
+        np.testing.assert_allclose(v.opp, r.opp, rtol=0, atol=EXACT)
+        assert abs(v.iterations - r.sweeps) <= 1
+        assert v.residual < 1e-9
+
+
+@settings(max_examples=60, deadline=None)
+@given(strat.situations())
+def test_values_equal_reference(c: strat.Case) -> None:
+    v = solve_case(c)
+    r = ref_solve(c)
+    np.testing.assert_allclose(v.own, r.own, rtol=0, atol=EXACT)
+    np.testing.assert_allclose(v.opp, r.opp, rtol=0, atol=EXACT)
+    assert abs(v.iterations - r.sweeps) <= 1
+    assert v.residual == pytest.approx(r.change, abs=1e-12)
+
+
+@settings(max_examples=25, deadline=None)
+@given(strat.situations(max_nx=10, max_ny=8))
+def test_values_are_within_stopping_error_of_the_fixed_point(c: strat.Case) -> None:
+    """|V_k - V*| <= gamma / (1 - gamma) |V_k - V_(k-1)| for a gamma-contraction."""
+    v = solve_case(c)
+    exact = ref_solve(c, tol=1e-13)
+    gamma = c.params.gamma
+    bound = gamma / (1 - gamma) * (v.residual + 1e-13) + 1e-14
+    assert float(np.abs(v.own - exact.own).max()) <= bound
+    assert float(np.abs(v.opp - exact.opp).max()) <= bound
+
+
+def test_solution_satisfies_the_bellman_equations_directly() -> None:
+    """On the default field, V(a, c) is gamma times the best E(b) over the brute-force reach set."""
+    f = strat.FieldCase(6.0, 4.0, 1.4)
+    c = random_case(np.random.default_rng(7), f, 0.5, (0.75, 1.5), 0.9)
+    v = solve_case(c)
+    g = ref.make_grid(strat.ref_field(f), 0.5)
+    own, opp = strat.on_field_xy(c.own), strat.on_field_xy(c.opp)
+    gf, ga = ref.goal_reach(g, 1.5)
+    slack = 0.9 / 0.1 * v.residual + 1e-12  # V is a converged iterate, not the fixed point
+    for i, j in g.cells:
+        es = []
+        for bi, bj in ref.reach_set(g, 1.5, i, j):
+            p, q = ref.control(*g.centre(bi, bj), own, opp)
+            es.append(p * v.own[bi, bj] + q * v.opp[bi, bj])
+        hi = max([0.9 * e for e in es] + ([0.9] if gf[i, j] else []))
+        lo = min([0.9 * e for e in es] + ([-0.9] if ga[i, j] else []))
+        assert abs(v.own[i, j] - hi) <= 2 * slack
+        assert abs(v.opp[i, j] - lo) <= 2 * slack
+
+
+def coordinate(limit: float) -> st.SearchStrategy[float]:
+    """Positions at nanometre resolution (coincident points included); see the underflow test below."""
+    n = int(limit * 1e9)
+    return st.integers(-n, n).map(lambda k: k * 1e-9) | st.sampled_from([0.0, 1.0, -1.0])
+
+
+POINT = st.tuples(coordinate(4.0), coordinate(3.0))
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(POINT, max_size=4), st.lists(POINT, max_size=4), POINT)
+def test_control_probability_equals_reference(
+    own: list[tuple[float, float]], opp: list[tuple[float, float]], z: tuple[float, float]
+) -> None:
+    p, q = mdp.control(z[0], z[1], np.array(own).reshape(-1, 2), np.array(opp).reshape(-1, 2))
+    rp, rq = ref.control(z[0], z[1], own, opp)
+    assert p == pytest.approx(rp, abs=1e-15)
+    assert q == pytest.approx(rq, abs=1e-15)
+    assert p + q == pytest.approx(1.0, abs=1e-15)
+
+
+def test_control_probability_for_tiny_distances() -> None:
+    """Regression: sqrt(dx*dx + dy*dy) underflowed to 0 below ~1e-154 m (p_own was 0.5)."""
+    p, _ = mdp.control(0.0, 0.0, np.array([[0.0, 0.0]]), np.array([[0.0, 1e-200]]))
+    assert p == 1.0  # our robot is on the point, theirs is not
+
+
+@pytest.mark.parametrize(
+    ("own", "opp", "expected"),
+    [
+        ([(1.0, 0.0)], [(-3.0, 0.0)], 0.75),  # d = 1, e = 3
+        ([(0.0, 0.0)], [(0.0, 0.0)], 0.5),  # d + e = 0
+        ([(0.0, 0.0)], [(2.0, 0.0)], 1.0),  # our robot is on the point
+        ([], [(2.0, 0.0)], 0.0),  # nobody of ours on the field
+        ([(2.0, 0.0)], [], 1.0),
+        ([], [], 0.5),
+    ],
+)
+def test_control_probability_cases(
+    own: list[tuple[float, float]], opp: list[tuple[float, float]], expected: float
+) -> None:
+    p, q = mdp.control(0.0, 0.0, np.array(own).reshape(-1, 2), np.array(opp).reshape(-1, 2))
+    assert (p, q) == (expected, 1.0 - expected)
+
+
+def test_goal_cells_hold_plus_minus_gamma() -> None:
+    """A cell from which GOAL_FOR is in reach is worth gamma to us when we kick (and -gamma likewise)."""
+    f = strat.FieldCase(6.0, 4.0, 1.4)
+    c = random_case(np.random.default_rng(3), f, 0.5, (1.0,), 0.8)
+    v = solve_case(c)
+    gf, ga = ref.goal_reach(ref.make_grid(strat.ref_field(f), 0.5), 1.0)
+    assert gf.any()
+    assert ga.any()
+    assert np.all(v.own[gf] == 0.8)
+    assert np.all(v.opp[ga] == -0.8)
+    assert float(v.own[~gf].max()) <= 0.8 * 0.8 + 1e-12
+    assert float(v.opp[~ga].min()) >= -0.8 * 0.8 - 1e-12

@@ -1,0 +1,269 @@
+"""Shared Hypothesis strategies: fields, decision parameters, robots, situations.
+
+Grids stay small (at most 16 x 12 cells) so that the brute-force reference of
+``tests/domain/reference.py`` keeps the property tests fast.  A drawn
+situation is plain data (:class:`Case`); :func:`to_json`, :func:`to_situation`
+and :func:`to_reference` turn it into the ``decide`` JSON input, the typed
+domain object and the reference's arguments.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from typing import Any
+
+from hypothesis import assume
+from hypothesis import strategies as st
+
+from soccermdp.domain.config import DecisionParams, FieldSpec
+from soccermdp.domain.frame import Point, Pose
+from soccermdp.domain.situation import RobotState, Situation
+from tests.domain import reference as ref
+
+MAX_NX = 16
+MAX_NY = 12
+#: Nominal robot speed of the ``spl2009`` preset, the default for a field given as an object.
+DEFAULT_SPEED = 0.2
+
+
+@dataclass(frozen=True)
+class FieldCase:
+    length: float
+    width: float
+    goal_width: float
+
+
+@dataclass(frozen=True)
+class ParamsCase:
+    cell: float
+    gamma: float
+    kicks: tuple[float, ...]
+    angles: int
+    min_reach: float = 0.0
+
+
+@dataclass(frozen=True)
+class RobotCase:
+    id: int
+    x: float
+    y: float
+    theta: float = 0.0
+    goalie: bool = False
+    penalised: bool = False
+    speed: float | None = None
+
+
+@dataclass(frozen=True)
+class Case:
+    field: FieldCase
+    params: ParamsCase
+    ball: tuple[float, float]
+    own: tuple[RobotCase, ...]
+    opp: tuple[RobotCase, ...]
+
+
+# ------------------------------------------------------------------ conversions
+
+
+def grid_shape(f: FieldCase, cell: float) -> tuple[int, int]:
+    return round(f.length / cell), round(f.width / cell)
+
+
+def field_spec(f: FieldCase) -> FieldSpec:
+    return FieldSpec(f.length, f.width, f.goal_width)
+
+
+def decision_params(p: ParamsCase) -> DecisionParams:
+    return DecisionParams(p.cell, p.gamma, p.kicks, p.angles, p.min_reach)
+
+
+def robot_state(r: RobotCase) -> RobotState:
+    return RobotState(r.id, Pose(r.x, r.y, r.theta), r.goalie, r.penalised, r.speed)
+
+
+def to_situation(c: Case) -> Situation:
+    return Situation(
+        field_spec(c.field),
+        decision_params(c.params),
+        Point(*c.ball),
+        tuple(robot_state(r) for r in c.own),
+        tuple(robot_state(r) for r in c.opp),
+        DEFAULT_SPEED,
+    )
+
+
+def robot_json(r: RobotCase) -> dict[str, Any]:
+    out: dict[str, Any] = {"id": r.id, "pose": [r.x, r.y, r.theta]}
+    if r.goalie:
+        out["goalie"] = True
+    if r.penalised:
+        out["penalised"] = True
+    if r.speed is not None:
+        out["speed"] = r.speed
+    return out
+
+
+def to_json(c: Case) -> dict[str, Any]:
+    """The ``decide`` input of MODEL.md for this case (the field as an object)."""
+    return {
+        "field": {"length": c.field.length, "width": c.field.width, "goal_width": c.field.goal_width},
+        "cell": c.params.cell,
+        "gamma": c.params.gamma,
+        "kicks": list(c.params.kicks),
+        "angles": c.params.angles,
+        "min_reach": c.params.min_reach,
+        "ball": list(c.ball),
+        "own": [robot_json(r) for r in c.own],
+        "opp": [robot_json(r) for r in c.opp],
+    }
+
+
+def ref_field(f: FieldCase) -> ref.Field:
+    return ref.Field(f.length, f.width, f.goal_width)
+
+
+def ref_robots(robots: tuple[RobotCase, ...]) -> list[ref.Robot]:
+    return [ref.Robot(r.id, r.x, r.y, r.goalie, r.penalised, r.speed) for r in robots]
+
+
+def to_reference(c: Case, value: ref.Value | None = None) -> ref.Decision:
+    """The reference's decision for this case (everything but the positioning choice)."""
+    p = c.params
+    return ref.decide(
+        ref_field(c.field),
+        p.cell,
+        p.gamma,
+        p.kicks,
+        p.angles,
+        p.min_reach,
+        c.ball,
+        ref_robots(c.own),
+        ref_robots(c.opp),
+        DEFAULT_SPEED,
+        value,
+    )
+
+
+def on_field_xy(robots: tuple[RobotCase, ...]) -> list[tuple[float, float]]:
+    return [(r.x, r.y) for r in robots if not r.penalised]
+
+
+# ------------------------------------------------------------------- strategies
+
+
+@st.composite
+def field_and_cell(draw: st.DrawFn, max_nx: int = MAX_NX, max_ny: int = MAX_NY) -> tuple[FieldCase, float]:
+    """A field and a cell size giving an nx x ny grid (2..max_nx, 2..max_ny), cells rarely square.
+
+    L = cell (nx + u): the rounding of L / cell is never a half (|u| <= 0.4).
+    """
+    cell = draw(st.floats(0.2, 1.0))
+    nx = draw(st.integers(min(5, max_nx), max_nx) | st.integers(2, max_nx))
+    ny = draw(st.integers(min(4, max_ny), max_ny) | st.integers(2, max_ny))
+    ux = draw(st.sampled_from([0.0, 0.25, -0.3]) | st.floats(-0.4, 0.4))
+    uy = draw(st.sampled_from([0.0, 0.2, -0.35]) | st.floats(-0.4, 0.4))
+    length = cell * (nx + ux)
+    width = cell * (ny + uy)
+    goal = width * draw(st.floats(0.1, 0.9))
+    f = FieldCase(length, width, goal)
+    assume(grid_shape(f, cell) == (nx, ny))
+    return f, cell
+
+
+@st.composite
+def kick_sets(draw: st.DrawFn, dx: float, dy: float) -> tuple[float, ...]:
+    """1..4 distinct kick distances; the longest reaches beyond the neighbouring cell."""
+    far = max(dx, dy) * draw(st.floats(1.05, 4.0))
+    n_more = draw(st.integers(0, 3))
+    more = [far * draw(st.floats(0.15, 0.95)) for _ in range(n_more)]
+    kicks = sorted({round(k, 12) for k in [far, *more]})
+    if draw(st.booleans()):
+        return tuple(kicks)
+    return tuple(draw(st.permutations(kicks)))
+
+
+@st.composite
+def configs(
+    draw: st.DrawFn, max_nx: int = MAX_NX, max_ny: int = MAX_NY, even_angles: bool = False
+) -> tuple[FieldCase, ParamsCase]:
+    """A field and decision parameters with a small grid."""
+    f, cell = draw(field_and_cell(max_nx, max_ny))
+    nx, ny = grid_shape(f, cell)
+    kicks = draw(kick_sets(f.length / nx, f.width / ny))
+    angles = draw(st.sampled_from([4, 8, 12, 16, 24]) | st.integers(1, 24))
+    if even_angles and angles % 2:
+        angles += 1
+    gamma = draw(st.sampled_from([0.9, 0.5]) | st.floats(0.5, 0.95))
+    min_reach = draw(st.sampled_from([0.0, 0.0, 0.3]) | st.floats(0.0, 1.0))
+    return f, ParamsCase(cell, gamma, kicks, angles, min_reach)
+
+
+def coordinate(lo: float, hi: float) -> st.SearchStrategy[float]:
+    """A coordinate in [lo, hi] at nanometre resolution.
+
+    Finer is meaningless on a soccer field, and it keeps Hypothesis away from
+    distances below ~1e-154 m, whose squares underflow (a known, separately
+    tested deviation of ``kernels.nearest``).
+    """
+    return st.floats(lo, hi).map(lambda v: min(max(round(v, 9), lo), hi))
+
+
+def points(f: FieldCase, margin: float = 0.0) -> st.SearchStrategy[tuple[float, float]]:
+    """Points of the field grown by ``margin`` (negative: strictly inside)."""
+    hx, hy = f.length / 2 + margin, f.width / 2 + margin
+    return st.tuples(coordinate(-hx, hx), coordinate(-hy, hy))
+
+
+@st.composite
+def teams(
+    draw: st.DrawFn,
+    f: FieldCase,
+    min_size: int = 1,
+    max_size: int = 4,
+    penalised: bool = True,
+    goalie: bool = True,
+    speeds: bool = True,
+    margin: float = 0.3,
+) -> tuple[RobotCase, ...]:
+    """A team: distinct ids, at most one goalie, some robots penalised, some with a speed."""
+    n = draw(st.integers(min_size, max_size))
+    ids = draw(st.lists(st.integers(0, 99), min_size=n, max_size=n, unique=True))
+    goalie_at = draw(st.none() | st.integers(0, n - 1)) if goalie else None
+    out: list[RobotCase] = []
+    for k, rid in enumerate(ids):
+        x, y = draw(points(f, margin))
+        out.append(
+            RobotCase(
+                rid,
+                x,
+                y,
+                draw(st.floats(-math.pi, math.pi)),
+                goalie=k == goalie_at,
+                penalised=penalised and draw(st.integers(0, 9)) == 0,
+                speed=draw(st.none() | st.floats(0.05, 1.0)) if speeds else None,
+            )
+        )
+    return tuple(out)
+
+
+@st.composite
+def situations(
+    draw: st.DrawFn,
+    max_nx: int = MAX_NX,
+    max_ny: int = MAX_NY,
+    even_angles: bool = False,
+    penalised: bool = True,
+    min_own: int = 1,
+    max_own: int = 4,
+) -> Case:
+    """A whole situation; the ball strictly inside the field (clamping has its own tests)."""
+    f, p = draw(configs(max_nx, max_ny, even_angles))
+    ball = draw(points(f, -1e-3))
+    own = draw(teams(f, min_own, max_own, penalised))
+    opp = draw(teams(f, 1, 4, penalised))
+    return Case(f, p, ball, own, opp)
+
+
+def with_params(c: Case, **changes: Any) -> Case:
+    return replace(c, params=replace(c.params, **changes))
