@@ -158,3 +158,27 @@ def test_annotations_are_logged_in_the_world_frame(tmp_path: Path) -> None:
 def _half(log: MatchLog, t: float) -> int:
     frames = log.frames
     return int(next(f for f in frames if f["t"] >= t - 1e-9)["half"])
+
+
+def test_value_grids_are_logged_about_once_a_second_per_robot(tmp_path: Path) -> None:
+    from soccermdp.infra.cli import main
+
+    log = tmp_path / "v.jsonl.gz"
+    assert main(["match", "--home", "mdp", "--away", "chaser", "--duration", "6", "--log", str(log)]) == 0
+    got = read_log(log)
+    seen: dict[tuple[str, int], list[float]] = {}
+    for line in got.decisions:
+        for r in line["robots"]:
+            if "value" in r:
+                seen.setdefault((r["robot"][0], r["robot"][1]), []).append(line["t"])
+                v = r["value"]
+                assert len(v["own"]) == len(v["x"]) == 12  # spl2009: 12 x 8 cells, world frame
+                assert len(v["own"][0]) == len(v["y"]) == 8
+                assert v["x"] == sorted(v["x"])  # mirrored back for a team attacking -x
+                pairs = zip(v["own"], v["opp"], strict=True)
+                assert all(o >= p - 1e-4 for ro, rp in pairs for o, p in zip(ro, rp, strict=True))
+    assert {side for side, _ in seen} == {"home"}  # only the mdp team carries value grids
+    for times in seen.values():
+        gaps = [b - a for a, b in itertools.pairwise(times)]
+        assert gaps
+        assert min(gaps) >= 1.0 - 1e-6

@@ -15,7 +15,7 @@ import gzip
 import io
 import json
 import zlib
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import IO, Any
@@ -23,7 +23,7 @@ from typing import IO, Any
 from soccermdp import __version__
 from soccermdp.domain.sim.match import Decision, MatchHeader, MatchResult
 from soccermdp.domain.sim.state import Event, SimState
-from soccermdp.domain.sim.types import Annotation, KickCandidate
+from soccermdp.domain.sim.types import Annotation, KickCandidate, RobotKey
 
 FORMAT = "soccermdp-match-log"
 VERSION = 1
@@ -121,11 +121,48 @@ def event_json(e: Event) -> dict[str, Any]:
     return out
 
 
-def decisions_json(t: float, ds: Sequence[Decision]) -> dict[str, Any]:
+#: A robot's value grid is written at most this often (simulated s): it is large.
+VALUE_PERIOD = 1.0
+
+
+def value_json(value: Any, sign: float) -> dict[str, Any] | None:
+    """A decision's ball-control value grid in the world frame (None when it has none usable).
+
+    ``own[i][j]`` is V at ``(x[i], y[j])`` with the robot's team in control, ``opp`` with the
+    opponents in control; ``sign`` -1 (a team attacking -x) turns the grid half round.
+    """
+    try:
+        xs = [float(x) for x in value.grid.xs]
+        ys = [float(y) for y in value.grid.ys]
+        own = value.own.tolist()
+        opp = value.opp.tolist()
+    except (AttributeError, TypeError, ValueError):
+        return None
+    if sign < 0:  # a half turn: x -> -x, y -> -y, so both axes reverse
+        xs = [-x for x in reversed(xs)]
+        ys = [-y for y in reversed(ys)]
+        own = [list(reversed(row)) for row in reversed(own)]
+        opp = [list(reversed(row)) for row in reversed(opp)]
+    return {
+        "x": [_r(x) for x in xs],
+        "y": [_r(y) for y in ys],
+        "own": [[_r(v) for v in row] for row in own],
+        "opp": [[_r(v) for v in row] for row in opp],
+    }
+
+
+def decisions_json(
+    t: float, ds: Sequence[Decision], with_value: Callable[[Decision], bool] | None = None
+) -> dict[str, Any]:
+    """The decisions of one instant; ``with_value(d)`` says whose value grid to include."""
     robots = []
     for d in ds:
         c = d.command
         rec = annotation_json(d.annotation, d.sign)
+        if with_value is not None and d.annotation.value is not None and with_value(d):
+            grid = value_json(d.annotation.value, d.sign)
+            if grid is not None:
+                rec["value"] = grid
         rec["robot"] = [d.key.side.value, d.key.number]
         rec["cmd"] = [_r(c.vx), _r(c.vy), _r(c.omega), None if c.kick is None else _r(c.kick.distance)]
         robots.append(rec)
@@ -143,6 +180,7 @@ class LogWriter:
         )
         self._lines: list[str] = []
         self._closed = False
+        self._value_at: dict[RobotKey, float] = {}  # when each robot's value grid was last written
 
     def _add(self, obj: dict[str, Any]) -> None:
         self._lines.append(json.dumps(obj, separators=(",", ":"), allow_nan=False))
@@ -159,7 +197,14 @@ class LogWriter:
             self._add(event_json(e))
 
     def decisions(self, time: float, decisions: Sequence[Decision]) -> None:
-        self._add(decisions_json(time, decisions))
+        def due(d: Decision) -> bool:
+            last = self._value_at.get(d.key)
+            if last is not None and time - last < VALUE_PERIOD - 1e-9:
+                return False
+            self._value_at[d.key] = time
+            return True
+
+        self._add(decisions_json(time, decisions, due))
 
     def flush(self) -> None:
         if self._lines:

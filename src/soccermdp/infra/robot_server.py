@@ -69,6 +69,16 @@ class Incident:
     message: str
 
 
+def _new_loop() -> asyncio.AbstractEventLoop:
+    """uvloop when installed (about half the per-message overhead of asyncio's own loop)."""
+    try:
+        import uvloop
+    except ImportError:
+        return asyncio.new_event_loop()
+    loop: asyncio.AbstractEventLoop = uvloop.new_event_loop()
+    return loop
+
+
 def new_token() -> str:
     """A team's secret for one match."""
     return secrets.token_hex(16)
@@ -103,7 +113,7 @@ class RobotServer:
         self.welcome = dict(welcome)
         self.observer_token = observer_token
         self.incidents: list[Incident] = []
-        self._loop = asyncio.new_event_loop()
+        self._loop = _new_loop()
         self._thread: threading.Thread | None = None
         self._server: asyncio.Server | None = None
         self._conns: dict[RobotKey, _Conn] = {}

@@ -11,11 +11,14 @@ mirrors anything.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from enum import Enum
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 from soccermdp.domain.frame import Point, Pose
+
+if TYPE_CHECKING:
+    from soccermdp.domain.mdp import BallControlValue
 
 
 class Side(Enum):
@@ -135,6 +138,8 @@ class Annotation:
     opponent_kick: KickCandidate | None = None
     positioning_target: Point | None = None
     mode: str | None = None  # "attack" / "defend" for positioning robots
+    #: The ball-control value the decision was taken on (team frame), for the viewer's heatmap.
+    value: BallControlValue | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True, slots=True)

@@ -97,7 +97,7 @@ class MdpBrain(TeamBrain):
             kick = ev.kick(k)
             cmd = approach_and_kick(perception, self.body, b, kick.angle, kick.distance)
             return cmd, Annotation(
-                "K", _candidates(d), KickCandidate(kick.target, kick.q), opp_kick, mode="kick"
+                "K", _candidates(d), KickCandidate(kick.target, kick.q), opp_kick, mode="kick", value=d.value
             )
         self._commit = None
         if role is Role.POSITIONING and me in d.positioning:
@@ -106,15 +106,21 @@ class MdpBrain(TeamBrain):
             heading = math.atan2(b.y - t.y, b.x - t.x)
             cmd = go_to(perception, self.body, Pose(t.x, t.y, heading))
             return cmd, Annotation(
-                "P", (), KickCandidate(best.target, best.q), opp_kick, t, choice.mode
+                "P", (), KickCandidate(best.target, best.q), opp_kick, t, choice.mode, value=d.value
             )
         act = keep_goal(perception, self.body, self.field, b, (best.angle, best.distance), self.max_kick)
         if act.clearing:
             return act.command, Annotation(
-                "G", _candidates(d), KickCandidate(best.target, best.q), opp_kick, act.target, "clear"
+                "G",
+                _candidates(d),
+                KickCandidate(best.target, best.q),
+                opp_kick,
+                act.target,
+                "clear",
+                d.value,
             )
         return act.command, Annotation(
-            "G", (), KickCandidate(best.target, best.q), opp_kick, act.target, "guard"
+            "G", (), KickCandidate(best.target, best.q), opp_kick, act.target, "guard", d.value
         )
 
     def _chosen(self, d: Decision) -> int:

@@ -57,41 +57,9 @@ def event_messages(events: Sequence[Event]) -> list[dict[str, Any]]:
     return [matchlog.event_json(e) for e in events]
 
 
-def _value_json(value: Any, sign: float) -> dict[str, Any] | None:
-    """The value grid of an annotation in the world frame, or None when it has none usable."""
-    try:
-        xs = [float(x) for x in value.grid.xs]
-        ys = [float(y) for y in value.grid.ys]
-        own = [[float(v) for v in row] for row in value.own]
-        opp = [[float(v) for v in row] for row in value.opp]
-    except (AttributeError, TypeError, ValueError):
-        return None
-    if sign < 0:  # a half turn: x -> -x, y -> -y, so both axes reverse
-        xs = [-x for x in reversed(xs)]
-        ys = [-y for y in reversed(ys)]
-        own = [list(reversed(row)) for row in reversed(own)]
-        opp = [list(reversed(row)) for row in reversed(opp)]
-
-    def r(v: float) -> float:
-        return round(v, _DIGITS)
-
-    return {
-        "x": [r(x) for x in xs],
-        "y": [r(y) for y in ys],
-        "own": [[r(v) for v in row] for row in own],
-        "opp": [[r(v) for v in row] for row in opp],
-    }
-
-
 def decisions_message(time: float, decisions: Sequence[Decision]) -> dict[str, Any]:
-    msg = matchlog.decisions_json(time, decisions)
-    for rec, d in zip(msg["robots"], decisions, strict=True):
-        value = getattr(d.annotation, "value", None)
-        if value is not None and "value" not in rec:
-            grid = _value_json(value, d.sign)
-            if grid is not None:
-                rec["value"] = grid
-    return msg
+    """Live: every decision's value grid goes to the page (the log writes them sparsely)."""
+    return matchlog.decisions_json(time, decisions, lambda d: True)
 
 
 def end_message(result: MatchResult) -> dict[str, Any]:

@@ -22,7 +22,7 @@
   const MAX_LERP_GAP = 0.3; // s of wall time: frames further apart are not interpolated
 
   const V = {
-    connected: false, header: null, status: null, decisions: null, events: [], end: null,
+    connected: false, header: null, status: null, decisions: null, values: {}, events: [], end: null,
     framesReceived: 0, prev: null, cur: null, rendered: null, selected: null, heatmap: "none",
     renderCount: 0, fps: 0, fpsSamples: [], view: null,
   };
@@ -74,7 +74,7 @@
   function onMessage(msg) {
     switch (msg.type) {
       case "header":
-        V.header = msg; V.prev = V.cur = null; V.decisions = null; V.events = []; V.end = null;
+        V.header = msg; V.prev = V.cur = null; V.decisions = null; V.values = {}; V.events = []; V.end = null;
         $("homeName").textContent = msg.home; $("awayName").textContent = msg.away;
         renderFeed();
         break;
@@ -82,7 +82,7 @@
         V.status = msg; renderStatus();
         break;
       case "reset":
-        V.prev = V.cur = null; V.decisions = null; V.events = []; V.end = null; renderFeed();
+        V.prev = V.cur = null; V.decisions = null; V.values = {}; V.events = []; V.end = null; renderFeed();
         break;
       case "frame": {
         const now = performance.now() / 1000;
@@ -92,7 +92,10 @@
         break;
       }
       case "decisions":
-        V.decisions = msg; renderSelection();
+        V.decisions = msg;
+        // value grids are logged sparsely (about once a second per robot): keep each robot's newest
+        msg.robots.forEach((r) => { if (r.value) V.values[r.robot.join("-")] = r.value; });
+        renderSelection();
         break;
       case "event":
         V.events.push(msg);
@@ -203,7 +206,7 @@
     const hi = $("heatInfo");
     if (V.heatmap === "none") hi.textContent = "";
     else if (!d) hi.textContent = "select a robot: the heatmap is its own value grid";
-    else if (!d.value) hi.textContent = "this robot's decision carries no value grid";
+    else if (!valueOf(d)) hi.textContent = "this robot's decision carries no value grid";
     else hi.textContent = `V with ${V.heatmap === "own" ? "its team" : "the opponents"} in control`;
   }
   function renderHeatLegend() {
@@ -286,8 +289,11 @@
     }
   }
 
+  function valueOf(d) {
+    return d.value || V.values[d.robot.join("-")] || null;
+  }
   function drawHeatmap(d, g) {
-    const grid = d.value, layer = grid[V.heatmap];
+    const grid = valueOf(d), layer = grid[V.heatmap];
     if (!layer) return;
     const xs = grid.x, ys = grid.y;
     const dx = xs.length > 1 ? xs[1] - xs[0] : g.L, dy = ys.length > 1 ? ys[1] - ys[0] : g.W;
@@ -368,7 +374,7 @@
     if (!shown) { V.rendered = null; return; }
     const f = shown.frame;
     const d = selectedDecision();
-    if (d && d.value && V.heatmap !== "none") { drawHeatmap(d, g); drawLinesOnly(g); }
+    if (d && valueOf(d) && V.heatmap !== "none") { drawHeatmap(d, g); drawLinesOnly(g); }
     const k = d ? robotKeys().findIndex((x) => x[0] === d.robot[0] && x[1] === d.robot[1]) : -1;
     if (d) drawKicks(d);
     drawRobots(f, g);
