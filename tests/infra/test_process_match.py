@@ -8,6 +8,7 @@ import signal
 import subprocess
 import sys
 import threading
+import time
 from pathlib import Path
 
 import pytest
@@ -175,3 +176,35 @@ def test_sigkilled_robot_process_rejoins_and_the_match_goes_on() -> None:
     assert result.sim_time >= 20.0  # the game went on to the end
     assert answers > 6  # the restarted process answered again after the kill (3 before it)
     assert restarted[0].returncode == 0, errors  # and was sent off with a bye at the end
+
+
+def test_realtime_match_runs_on_the_wall_clock_and_slow_robots_are_late() -> None:
+    from soccermdp.infra.match_cli import _PacingSink
+    from soccermdp.infra.viewer.pacing import Pacer
+
+    spec = sim_spec(preset("spl2009"), 1)
+    start = scenario_state(
+        spec,
+        parse_scenario(
+            {
+                "ball": [0.0, 1.5],
+                "home": [{"number": 2, "pose": [-1.0, -1.0, 0.0]}],
+                "away": [{"number": 2, "pose": [1.0, -1.0, 3.14159]}],
+            }
+        ),
+        3.0,
+    )
+    keys = tuple(r.key for r in start.robots)
+    teams = {Side.HOME: "tests.infra.brains:walker", Side.AWAY: "tests.infra.brains:slow_walker"}
+    os.environ["PYTHONPATH"] = str(ROOT)
+    pool = remote_team_pool(keys, teams, "spl2009", 0, Timing(), 0.1, realtime=True)
+    frames = Frames()
+    config = MatchConfig(spec, noise_profile("perfect"), 3.0, 0)
+    t0 = time.monotonic()
+    result = run_match(config, start, pool, [frames, _PacingSink(Pacer(1.0))], streams=match_streams(0, keys))
+    wall = time.monotonic() - t0
+    assert wall >= 0.9 * result.sim_time  # paced to the wall clock, not as fast as possible
+    fast = moved_at(frames, 0, -1.0)
+    slow = moved_at(frames, 1, 1.0)
+    assert fast <= 0.2  # an instant answer takes effect at the next decision instant
+    assert slow >= fast + 0.15  # 200 ms of thinking: late in simulated time too

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import socket
@@ -302,3 +303,23 @@ def test_client_exits_with_a_clear_message_when_the_server_goes_away() -> None:
     assert "closed the connection" in text or "lost the connection" in text
     assert "Traceback" not in text
     assert len(text.strip().splitlines()) == 1
+
+
+def test_a_flood_closes_only_the_flooding_connection(server: RobotServer) -> None:
+    good = Raw(server)
+    good.send(protocol.hello(Side.HOME, 1, server.tokens[Side.HOME]))
+    assert good.receive() is not None
+    flood = Raw(server)
+    flood.send(protocol.hello(Side.AWAY, 1, server.tokens[Side.AWAY]))
+    assert flood.receive() is not None
+    burst = protocol.encode({"type": "ping", "t": 0}) * (server.config.max_rate + 500)
+    with contextlib.suppress(OSError):
+        flood.sock.sendall(burst)
+    codes = []
+    while (msg := flood.receive()) is not None:
+        codes.append(msg.get("code"))
+    assert "flood" in codes  # told why, then closed
+    assert any(i.code == "flood" for i in server.incidents)
+    assert server.connected() == {HOME1}
+    good.send({"type": "ping", "t": 4})
+    assert good.receive() == {"type": "pong", "t": 4}
