@@ -76,6 +76,9 @@ class DecisionParams:
     kicks: tuple[float, ...] = (0.75, 1.5, 2.25, 3.0)
     angles: int = 24
     min_reach: float = 0.0
+    #: Eq. 19 weighs both outcomes of the race to the ball; False keeps only ours (Q(m) =
+    #: EVm(x_max)): an ablation, to measure what the defensive term earns.
+    opponent_term: bool = True
 
     def __post_init__(self) -> None:
         _finite_positive("cell", self.cell)

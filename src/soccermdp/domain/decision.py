@@ -50,11 +50,10 @@ def decide(situation: Situation, start: BallControlValue | None = None) -> Decis
         d_opp = float(kernels.nearest(opp_xy, ball.x, ball.y))
         kicker_speed = situation.speed_of(kicker)
         row = {r.id: k for k, r in enumerate(r for r in situation.own if not r.penalised)}
+        weight = float(p_now) if params.opponent_term else 1.0
         for r in roles.positioning:
             rho = reach(d_kick, d_opp, situation.speed_of(r), kicker_speed, params.min_reach)
-            positioning[r.id] = position_in_team(
-                f, value, kicks, own_xy, row[r.id], rho, float(p_now), opp_xy
-            )
+            positioning[r.id] = position_in_team(f, value, kicks, own_xy, row[r.id], rho, weight, opp_xy)
     return Decision(situation, roles, value, kicks, positioning, float(p_now))
 
 

@@ -60,13 +60,11 @@ def registry_teams() -> list[TeamFactory]:
 
 
 def registry_resolve(name: str) -> TeamFactory:
-    """The registered team called ``name``."""
-    teams = registry_teams()
-    for t in teams:
-        if t.name == name:
-            return t
-    known = ", ".join(sorted(t.name for t in teams))
-    raise InputError("team", f"unknown team {name!r} (known: {known})")
+    """The registered team called ``name`` (or a parameter variant ``mdp@gamma=0.8``)."""
+    registry_teams()  # a clear message when the registry itself is missing
+    from soccermdp.domain.teams.registry import get_team
+
+    return get_team(name)
 
 
 def _read_scenario(path: str) -> Any:
@@ -259,7 +257,7 @@ def cmd_match(args: argparse.Namespace, resolve: Resolver | None = None) -> int:
 
 def cmd_teams(args: argparse.Namespace) -> int:
     for t in registry_teams():
-        print(f"{t.name:12s} {t.description}")
+        print(f"{t.name:16s} {t.description}")
     return 0
 
 

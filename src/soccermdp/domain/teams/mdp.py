@@ -23,6 +23,8 @@ sees no opponent decides against an empty opponent team.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -43,6 +45,8 @@ from soccermdp.domain.skills.goalie import keep_goal
 from soccermdp.domain.skills.goto import go_to
 from soccermdp.domain.skills.kick import approach_and_kick
 from soccermdp.domain.teams.base import TeamBrain, is_goalie
+from soccermdp.domain.teams.priority import formation_target
+from soccermdp.domain.teams.striker import shoot
 
 #: Keep the previous kick while its Q is this close to the best one.
 COMMIT_Q = 0.02
@@ -75,7 +79,19 @@ def situation_of(perception: Perception, preset: Preset, ball: Point) -> Situati
     return Situation(preset.field, preset.decision, Point(bx, by), own, opp, preset.robot_speed)
 
 
+@dataclass(frozen=True, slots=True)
+class MdpVariant:
+    """Which parts of the paper's framework the team uses (ablations switch one off)."""
+
+    #: "eq19": the paper's positioning; "formation": the priority team's ball-following formation.
+    positioning: str = "eq19"
+    #: "mdp": the kicking decision; "chaser": shoot at the goal centre with the longest kick.
+    kicking: str = "mdp"
+
+
 class MdpBrain(TeamBrain):
+    variant = MdpVariant()
+
     def __init__(self, number: int, preset: Preset, rng: np.random.Generator, body: BodySpec) -> None:
         super().__init__(number, preset, rng, body)
         self.maker = DecisionMaker()
@@ -92,6 +108,9 @@ class MdpBrain(TeamBrain):
         best = ev.best_kick
         opponent = ev.opponent_kick
         opp_kick = KickCandidate(opponent.target, opponent.q)
+        if role is Role.KICKER and self.variant.kicking == "chaser":
+            cmd, ann = shoot(perception, self.body, self.field, b, self.max_kick)
+            return cmd, replace(ann, opponent_kick=opp_kick, mode="shoot", value=d.value)
         if role is Role.KICKER:
             k = self._chosen(d)
             kick = ev.kick(k)
@@ -100,6 +119,13 @@ class MdpBrain(TeamBrain):
                 "K", _candidates(d), KickCandidate(kick.target, kick.q), opp_kick, mode="kick", value=d.value
             )
         self._commit = None
+        if role is Role.POSITIONING and self.variant.positioning == "formation":
+            others = sorted(r.id for r in d.situation.own if d.roles.by_id.get(r.id) is Role.POSITIONING)
+            t = formation_target(self.field, b, others.index(me) if me in others else 0)
+            cmd = go_to(perception, self.body, Pose(t.x, t.y, math.atan2(b.y - t.y, b.x - t.x)))
+            return cmd, Annotation(
+                "P", (), KickCandidate(best.target, best.q), opp_kick, t, "formation", value=d.value
+            )
         if role is Role.POSITIONING and me in d.positioning:
             choice = d.positioning[me]
             t = choice.target
@@ -143,3 +169,23 @@ def _candidates(d: Decision) -> tuple[KickCandidate, ...]:
 
 def make_mdp(number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None) -> MdpBrain:
     return MdpBrain(number, preset, rng, body or BodySpec())
+
+
+def mdp_variant(
+    variant: MdpVariant, decision: dict[str, float | bool] | None = None
+) -> Callable[..., MdpBrain]:
+    """A factory for an ablated or re-parametrised mdp team.
+
+    ``decision`` overrides fields of the preset's :class:`DecisionParams` (gamma, cell,
+    opponent_term, ...): the brain decides with them, the world stays the preset's.
+    """
+
+    def make(number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None) -> MdpBrain:
+        p = preset
+        if decision:
+            p = replace(preset, decision=replace(preset.decision, **decision))  # type: ignore[arg-type]
+        brain = MdpBrain(number, p, rng, body or BodySpec())
+        brain.variant = variant
+        return brain
+
+    return make

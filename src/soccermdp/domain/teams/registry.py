@@ -11,7 +11,7 @@ from soccermdp.domain.config import Preset
 from soccermdp.domain.sim.types import BodySpec, Brain
 from soccermdp.domain.teams.chaser import make_chaser
 from soccermdp.domain.teams.dominant import make_dominant
-from soccermdp.domain.teams.mdp import make_mdp
+from soccermdp.domain.teams.mdp import MdpVariant, make_mdp, mdp_variant
 from soccermdp.domain.teams.priority import make_priority
 from soccermdp.domain.teams.voronoi import make_voronoi
 from soccermdp.errors import InputError
@@ -33,16 +33,68 @@ class TeamSpec:
 
 
 _TEAMS: tuple[TeamSpec, ...] = (
-    TeamSpec("mdp", "the paper's integrated MDP framework: decision core for kick, roles and positioning",
-             make_mdp),
+    TeamSpec(
+        "mdp", "the paper's integrated MDP framework: decision core for kick, roles and positioning", make_mdp
+    ),
     TeamSpec("chaser", "every field player goes for the ball and shoots at the goal centre", make_chaser),
-    TeamSpec("priority", "prioritised kick objectives shoot > pass > self-pass > clear (Dodds et al. 2006);"
-             " ball-following formation", make_priority),
-    TeamSpec("voronoi", "positioning at weighted centroids of Voronoi cells (Dashti et al. 2006);"
-             " chaser kicking", make_voronoi),
-    TeamSpec("dominant", "positioning for passes inside dominant regions (Nakanishi et al. 2008);"
-             " chaser kicking", make_dominant),
+    TeamSpec(
+        "priority",
+        "prioritised kick objectives shoot > pass > self-pass > clear (Dodds et al. 2006);"
+        " ball-following formation",
+        make_priority,
+    ),
+    TeamSpec(
+        "voronoi",
+        "positioning at weighted centroids of Voronoi cells (Dashti et al. 2006); chaser kicking",
+        make_voronoi,
+    ),
+    TeamSpec(
+        "dominant",
+        "positioning for passes inside dominant regions (Nakanishi et al. 2008); chaser kicking",
+        make_dominant,
+    ),
+    # ablations of the paper's framework (docs/teams.md)
+    TeamSpec(
+        "mdp-formation",
+        "ablation: mdp with the priority team's formation instead of eq. 19",
+        mdp_variant(MdpVariant(positioning="formation")),
+    ),
+    TeamSpec(
+        "mdp-noopp",
+        "ablation: mdp whose eq. 19 ignores the opponents' term (p_now = 1)",
+        mdp_variant(MdpVariant(), {"opponent_term": False}),
+    ),
+    TeamSpec(
+        "mdp-chaserkick",
+        "ablation: mdp with the chaser's kicking (shoot at the goal centre)",
+        mdp_variant(MdpVariant(kicking="chaser")),
+    ),
 )
+
+#: Decision parameters a sweep variant ``mdp@gamma=0.8,cell=0.25`` may set.
+SWEEP_KEYS = ("gamma", "cell", "min_reach")
+
+
+def _sweep(name: str) -> TeamSpec:
+    """``mdp@key=value,...``: the mdp team deciding with other decision parameters."""
+    base, _, spec = name.partition("@")
+    if base != "mdp" or not spec:
+        raise InputError("team", f"unknown team {name!r}: parameter variants are mdp@key=value,...")
+    overrides: dict[str, float | bool] = {}
+    for item in spec.split(","):
+        key, eq, raw = item.partition("=")
+        if key not in SWEEP_KEYS or not eq:
+            raise InputError(
+                "team", f"{name!r}: {item!r} is not key=value with key one of {', '.join(SWEEP_KEYS)}"
+            )
+        try:
+            overrides[key] = float(raw)
+        except ValueError:
+            raise InputError("team", f"{name!r}: {raw!r} is not a number") from None
+    from soccermdp.domain.config import DecisionParams
+
+    DecisionParams(**overrides)  # type: ignore[arg-type]  # validate now: a bad value names its key
+    return TeamSpec(name, f"sweep: mdp deciding with {spec}", mdp_variant(MdpVariant(), overrides))
 
 
 def list_teams() -> list[TeamSpec]:
@@ -55,5 +107,7 @@ def get_team(name: str) -> TeamSpec:
     for t in _TEAMS:
         if t.name == name:
             return t
+    if "@" in name:
+        return _sweep(name)
     known = ", ".join(t.name for t in _TEAMS)
     raise InputError("team", f"unknown team {name!r} (known: {known})")

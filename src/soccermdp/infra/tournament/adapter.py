@@ -53,8 +53,15 @@ def check_teams(names: tuple[str, ...]) -> None:
     """An :class:`InputError` on ``--teams`` naming the first unknown team."""
     known = known_teams()
     for n in names:
-        if n not in known:
-            raise InputError("--teams", f"unknown team {n!r} (known: {', '.join(known)})")
+        if n in known:
+            continue
+        if "@" in n:  # a parameter variant such as mdp@gamma=0.8: the registry validates it
+            try:
+                registry_resolve(n)
+            except InputError as exc:
+                raise InputError("--teams", exc.problem) from None
+            continue
+        raise InputError("--teams", f"unknown team {n!r} (known: {', '.join(known)})")
 
 
 def check_options(options: MatchOptions) -> None:
