@@ -185,3 +185,25 @@ def test_figure_bad_input_is_one_line_exit_2(
         argv += ["-o", str(tmp_path / "out.png")]
     code, _, err = run_cli(["figure", *argv], capsys)
     one_line_error(code, err, "figure", fragment)
+
+
+def test_match_view_serves_the_live_page_and_the_match_finishes(tmp_path: Path) -> None:
+    scenario = tmp_path / "playing.json"
+    scenario.write_text(json.dumps({"phase": "playing", "ball": [0.0, 0.0]}), encoding="utf-8")
+    env = dict(os.environ, PYTHONUNBUFFERED="1")
+    cmd = [sys.executable, "-m", "soccermdp.infra.cli", "match", "--home", "chaser", "--away", "chaser",
+           "--duration", "2", "--scenario", str(scenario), "--view", "--port", "0", "--json"]  # fmt: skip
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        assert proc.stderr is not None
+        line = proc.stderr.readline()
+        assert "viewer at http://127.0.0.1:" in line, line
+        url = line.split(" at ")[1].strip()
+        with urllib.request.urlopen(url, timeout=10) as r:  # served while the match plays at 1x
+            assert b'<canvas id="field">' in r.read()
+        out, err = proc.communicate(timeout=120)
+    finally:
+        proc.kill()
+    assert proc.returncode == 0, err
+    assert json.loads(out)["duration"] == 2.0
+    assert "Traceback" not in err
