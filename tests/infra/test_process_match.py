@@ -48,19 +48,21 @@ class Frames:
     def finish(self, result: object) -> None: ...
 
 
+SPEC = sim_spec(preset("spl2009"), 1)
+#: Home 2 and away 2 standing in open field, facing each other's goal, PLAYING.
+TWO_ROBOTS = parse_scenario({
+    "ball": [0.0, 1.5],
+    "home": [{"number": 2, "pose": [-1.0, -1.0, 0.0]}],
+    "away": [{"number": 2, "pose": [1.0, -1.0, 3.14159]}],
+})  # fmt: skip
+
+
 def two_robot_match(
     home_brain: str, away_brain: str, duration: float, timing: Timing
 ) -> tuple[Frames, ProcessPool]:
     """Home 2 and away 2 in their own processes, both standing in open field, PLAYING."""
-    spec = sim_spec(preset("spl2009"), 1)
-    scenario = parse_scenario(
-        {
-            "ball": [0.0, 1.5],
-            "home": [{"number": 2, "pose": [-1.0, -1.0, 0.0]}],
-            "away": [{"number": 2, "pose": [1.0, -1.0, 3.14159]}],
-        }
-    )
-    start = scenario_state(spec, scenario, duration)
+    spec = SPEC
+    start = scenario_state(spec, TWO_ROBOTS, duration)
     keys = tuple(r.key for r in start.robots)
     teams = {Side.HOME: f"tests.infra.brains:{home_brain}", Side.AWAY: f"tests.infra.brains:{away_brain}"}
     config = MatchConfig(spec, noise_profile("perfect"), duration, 0)
@@ -130,18 +132,8 @@ def test_full_match_with_every_robot_a_process(tmp_path: Path) -> None:
 
 @pytest.mark.slow
 def test_sigkilled_robot_process_rejoins_and_the_match_goes_on() -> None:
-    spec = sim_spec(preset("spl2009"), 1)
-    start = scenario_state(
-        spec,
-        parse_scenario(
-            {
-                "ball": [0.0, 1.5],
-                "home": [{"number": 2, "pose": [-1.0, -1.0, 0.0]}],
-                "away": [{"number": 2, "pose": [1.0, -1.0, 3.14159]}],
-            }
-        ),
-        20.0,
-    )
+    spec = SPEC
+    start = scenario_state(spec, TWO_ROBOTS, 20.0)
     keys = tuple(r.key for r in start.robots)
     # home thinks 200 ms per thought: the lock-step match takes ~13 s of wall time, long enough
     # for a restarted process to start and join while the game goes on
@@ -182,18 +174,8 @@ def test_realtime_match_runs_on_the_wall_clock_and_slow_robots_are_late() -> Non
     from soccermdp.infra.match_cli import _PacingSink
     from soccermdp.infra.viewer.pacing import Pacer
 
-    spec = sim_spec(preset("spl2009"), 1)
-    start = scenario_state(
-        spec,
-        parse_scenario(
-            {
-                "ball": [0.0, 1.5],
-                "home": [{"number": 2, "pose": [-1.0, -1.0, 0.0]}],
-                "away": [{"number": 2, "pose": [1.0, -1.0, 3.14159]}],
-            }
-        ),
-        3.0,
-    )
+    spec = SPEC
+    start = scenario_state(spec, TWO_ROBOTS, 3.0)
     keys = tuple(r.key for r in start.robots)
     teams = {Side.HOME: "tests.infra.brains:walker", Side.AWAY: "tests.infra.brains:slow_walker"}
     os.environ["PYTHONPATH"] = str(ROOT)

@@ -17,6 +17,7 @@ import pytest
 from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.sim.types import GamePhase, Perception, RobotKey, SeenRobot, Side
 from soccermdp.infra import protocol
+from soccermdp.infra.remote_brains import launch_robot
 from soccermdp.infra.robot_server import RobotServer, new_token
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -47,24 +48,11 @@ def server() -> Iterator[RobotServer]:
 
 
 def robot_process(s: RobotServer, side: Side, number: int, brain: str) -> subprocess.Popen[bytes]:
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
-    cmd = [
-        sys.executable,
-        "-m",
-        "soccermdp.infra.cli",
-        "robot",
-        "--team",
-        f"tests.infra.brains:{brain}",
-        "--side",
-        side.value,
-        "--id",
-        str(number),
-        "--port",
-        str(s.address[1]),
-        "--token",
-        s.tokens[side],
-    ]
-    return subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    """A real ``soccermdp robot`` process playing a test brain against ``s``."""
+    return launch_robot(
+        s.address[0], s.address[1], RobotKey(side, number), f"tests.infra.brains:{brain}", s.tokens[side],
+        extra_env={"PYTHONPATH": str(ROOT)}, stderr=subprocess.PIPE,
+    )  # fmt: skip
 
 
 class Raw:
@@ -272,24 +260,10 @@ def test_client_exits_with_a_clear_message_when_the_server_goes_away() -> None:
     )
     assert engine.stdout is not None
     port = int(engine.stdout.readline())
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
-    cmd = [
-        sys.executable,
-        "-m",
-        "soccermdp.infra.cli",
-        "robot",
-        "--team",
-        "tests.infra.brains:echo",
-        "--side",
-        "home",
-        "--id",
-        "1",
-        "--port",
-        str(port),
-        "--token",
-        "t0k3n",
-    ]
-    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc = launch_robot(
+        "127.0.0.1", port, HOME1, "tests.infra.brains:echo", "t0k3n",
+        extra_env={"PYTHONPATH": str(ROOT)}, stderr=subprocess.PIPE,
+    )  # fmt: skip
     try:
         assert engine.stdout.readline().strip() == "joined"
         engine.send_signal(signal.SIGKILL)  # the engine vanishes without a bye

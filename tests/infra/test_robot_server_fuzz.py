@@ -4,10 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import json
-import os
 import socket
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -15,7 +12,7 @@ import numpy as np
 from soccermdp.domain.sim.types import RobotKey, Side
 from soccermdp.infra import protocol
 from soccermdp.infra.robot_server import RobotServer, ServerConfig, new_token
-from tests.infra.test_robot_server import HOME1, perception
+from tests.infra.test_robot_server import HOME1, perception, robot_process
 
 ROOT = Path(__file__).resolve().parents[2]
 AWAY1 = RobotKey(Side.AWAY, 1)
@@ -92,28 +89,7 @@ def test_fuzzed_server_never_crashes_and_good_robot_plays_on() -> None:
     tokens = {Side.HOME: new_token(), Side.AWAY: new_token()}
     server = RobotServer({HOME1, AWAY1}, tokens, {"preset": "spl2009"}, ServerConfig(max_errors=1000))
     server.start()
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
-    good = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "soccermdp.infra.cli",
-            "robot",
-            "--team",
-            "tests.infra.brains:echo",
-            "--side",
-            "home",
-            "--id",
-            "1",
-            "--port",
-            str(server.address[1]),
-            "--token",
-            tokens[Side.HOME],
-        ],
-        env=env,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-    )
+    good = robot_process(server, Side.HOME, 1, "echo")
     rng = np.random.default_rng(20261213)
     sent = 0
     try:
