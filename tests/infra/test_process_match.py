@@ -191,3 +191,27 @@ def test_realtime_match_runs_on_the_wall_clock_and_slow_robots_are_late() -> Non
     # 200 ms of wall-clock thinking is 200 ms of simulated time in real time: late, whatever the load
     assert slow >= 0.2
     assert fast < slow  # both wait for a core alike; only the slow one also thinks
+
+
+@pytest.mark.parametrize(
+    ("args", "key"),
+    [
+        (["--processes", "--robot-port", "99999"], "--robot-port"),
+        (["--realtime"], "--realtime"),
+        (["--processes", "--cpu-factor", "-1"], "--cpu-factor"),
+        (["--processes", "--think-timeout", "0"], "--think-timeout"),
+        (["--processes", "--think-timeout", "nan"], "--think-timeout"),
+    ],
+)
+def test_bad_process_options_are_one_line_errors(
+    args: list[str], key: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from soccermdp.infra.cli import main
+
+    with pytest.raises(SystemExit) as exc:
+        main(["match", "--home", "mdp", "--away", "chaser", "--duration", "5", *args])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1
+    assert key in err
+    assert "Traceback" not in err

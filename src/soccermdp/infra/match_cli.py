@@ -199,10 +199,14 @@ def _remote_pool(
     from soccermdp.infra.process_match import remote_team_pool
     from soccermdp.infra.remote_brains import Timing
 
-    for key in ("think_timeout", "cpu_factor"):
-        v = getattr(args, key)
-        if not math.isfinite(v) or v < 0.0 or (key == "think_timeout" and v == 0.0):
-            raise InputError(f"--{key.replace('_', '-')}", f"must be a finite number > 0, got {v!r}")
+    if not math.isfinite(args.think_timeout) or args.think_timeout <= 0.0:
+        raise InputError(
+            "--think-timeout", f"must be a finite number of seconds > 0, got {args.think_timeout!r}"
+        )
+    if not math.isfinite(args.cpu_factor) or args.cpu_factor < 0.0:
+        raise InputError(
+            "--cpu-factor", f"must be a finite number >= 0 (0: thinking is free), got {args.cpu_factor!r}"
+        )
     if not 0 <= args.robot_port < 65536:
         raise InputError("--robot-port", f"{args.robot_port} is not a TCP port")
     return remote_team_pool(
