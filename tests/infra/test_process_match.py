@@ -215,3 +215,32 @@ def test_bad_process_options_are_one_line_errors(
     assert err.count("\n") == 1
     assert key in err
     assert "Traceback" not in err
+
+
+def test_remote_robots_join_with_the_printed_commands(tmp_path: Path) -> None:
+    """--remote-robots launches nothing and prints, per team, how to start its robots."""
+    scenario = tmp_path / "playing.json"
+    scenario.write_text(json.dumps({"phase": "playing", "ball": [0.0, 0.0]}), encoding="utf-8")
+    cmd = [sys.executable, "-m", "soccermdp.infra.cli", "match", "--home", "chaser", "--away", "chaser",
+           "--robots", "2", "--duration", "3", "--scenario", str(scenario),
+           "--remote-robots", "--json"]  # fmt: skip
+    env = dict(os.environ, PYTHONUNBUFFERED="1", **ENV)
+    engine = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    robots: list[subprocess.Popen[bytes]] = []
+    try:
+        assert engine.stderr is not None
+        assert "robot server listening on" in engine.stderr.readline()
+        for _ in range(2):  # one line per team: "  home (chaser): soccermdp robot ... --id N ..."
+            line = engine.stderr.readline()
+            template = line.split(": ", 1)[1].split()
+            for n in ("1", "2"):
+                argv = [n if a == "N" else a for a in template[1:]]
+                robots.append(subprocess.Popen([sys.executable, "-m", "soccermdp.infra.cli", *argv], env=env))
+        out, err = engine.communicate(timeout=120)
+    finally:
+        engine.kill()
+        for r in robots:
+            r.wait(20)
+    assert engine.returncode == 0, err
+    assert json.loads(out)["duration"] == 3.0
+    assert [r.returncode for r in robots] == [0, 0, 0, 0]  # each got its bye

@@ -80,7 +80,7 @@ def remote_team_pool(
     host: str = "127.0.0.1",
     port: int = 0,
     launch: bool = True,
-    join_timeout: float = 60.0,
+    join_timeout: float | None = None,
     realtime: bool = False,
 ) -> ProcessPool:
     """Serve the match's robots and (by default) launch a process for each of them."""
@@ -97,7 +97,7 @@ def remote_team_pool(
     try:
         bound_host, bound_port = server.start()
     except OSError as exc:
-        raise InputError("--port", f"cannot listen on {host}:{port} ({exc.strerror or exc})") from None
+        raise InputError("--robot-port", f"cannot listen on {host}:{port} ({exc.strerror or exc})") from None
     processes: list[subprocess.Popen[bytes]] = []
     errs: list[IO[bytes]] = []
     if launch:
@@ -115,6 +115,8 @@ def remote_team_pool(
                 f"--id N --host {bound_host} --port {bound_port} --token {tokens[side]}",
                 file=sys.stderr,
             )
+    if join_timeout is None:  # launched processes start in seconds; people starting robots need longer
+        join_timeout = 60.0 if launch else 600.0
     if not server.wait_for(set(keys), join_timeout):
         missing = sorted(f"{k.side.value} {k.number}" for k in set(keys) - server.connected())
         detail = ""
