@@ -21,6 +21,21 @@ from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.situation import RobotState, Situation
 from tests.domain import reference as ref
 
+#: MODEL.md's example situation with only the required keys (the preset gives the rest).
+MINIMAL_SITUATION: dict[str, Any] = {
+    "ball": [0.3, -0.2],
+    "own": [
+        {"id": 1, "pose": [-2.8, 0.0, 0.0], "goalie": True},
+        {"id": 2, "pose": [0.0, 0.0, 0.0]},
+        {"id": 3, "pose": [-1.0, 1.0, 0.0]},
+    ],
+    "opp": [
+        {"id": 1, "pose": [2.8, 0.0, 3.14159], "goalie": True},
+        {"id": 2, "pose": [1.0, -0.5, 3.14159]},
+        {"id": 3, "pose": [1.5, 1.0, 3.14159]},
+    ],
+}
+
 MAX_NX = 16
 MAX_NY = 12
 #: Nominal robot speed of the ``spl2009`` preset, the default for a field given as an object.

@@ -16,20 +16,9 @@ from typing import Any
 import pytest
 
 from soccermdp.infra.cli import main
+from tests import strategies as strat
 
-GOOD: dict[str, Any] = {
-    "ball": [0.3, -0.2],
-    "own": [
-        {"id": 1, "pose": [-2.8, 0.0, 0.0], "goalie": True},
-        {"id": 2, "pose": [0.0, 0.0, 0.0]},
-        {"id": 3, "pose": [-1.0, 1.0, 0.0]},
-    ],
-    "opp": [
-        {"id": 1, "pose": [2.8, 0.0, 3.14159], "goalie": True},
-        {"id": 2, "pose": [1.0, -0.5, 3.14159]},
-        {"id": 3, "pose": [1.5, 1.0, 3.14159]},
-    ],
-}
+GOOD: dict[str, Any] = strat.MINIMAL_SITUATION
 GOOD_TEXT = json.dumps(GOOD)
 OPP = '[{"id": 1, "pose": [1, 0, 0]}]'
 TEAM = '"own": [{"id": 1, "pose": [0, 0, 0]}, {"id": 2, "pose": [-1, 1, 0]}], "opp": ' + OPP

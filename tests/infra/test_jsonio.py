@@ -20,19 +20,7 @@ from soccermdp.infra.jsonio import parse_situation
 from tests import strategies as strat
 from tests.domain import reference as ref
 
-BASE: dict[str, Any] = {
-    "ball": [0.3, -0.2],
-    "own": [
-        {"id": 1, "pose": [-2.8, 0.0, 0.0], "goalie": True},
-        {"id": 2, "pose": [0.0, 0.0, 0.0]},
-        {"id": 3, "pose": [-1.0, 1.0, 0.0]},
-    ],
-    "opp": [
-        {"id": 1, "pose": [2.8, 0.0, 3.14159], "goalie": True},
-        {"id": 2, "pose": [1.0, -0.5, 3.14159]},
-        {"id": 3, "pose": [1.5, 1.0, 3.14159]},
-    ],
-}
+BASE: dict[str, Any] = strat.MINIMAL_SITUATION
 
 
 def base() -> dict[str, Any]:

@@ -27,20 +27,16 @@ Kicking is the chaser's (:mod:`soccermdp.domain.teams.striker`).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from soccermdp.domain.config import FieldSpec, Preset
-from soccermdp.domain.frame import Point, Pose
-from soccermdp.domain.sim.types import Annotation, BodySpec, Perception, RobotCommand
-from soccermdp.domain.skills.goto import go_to
-from soccermdp.domain.teams.base import TeamBrain
+from soccermdp.domain.frame import Point
+from soccermdp.domain.sim.types import BodySpec, Perception
 from soccermdp.domain.teams.passing import FloatArray, path_free
 from soccermdp.domain.teams.samples import field_samples
-from soccermdp.domain.teams.striker import guard, nearest_field_player, shoot
-from soccermdp.domain.teams.voronoi import we_attack
+from soccermdp.domain.teams.striker import PositioningBaseline
 
 
 @dataclass(frozen=True, slots=True)
@@ -129,20 +125,12 @@ def poses_of(perception: Perception) -> tuple[FloatArray, np.ndarray]:
     return np.array(rows, dtype=np.float64), np.array(flags, dtype=bool)
 
 
-class DominantBrain(TeamBrain):
+class DominantBrain(PositioningBaseline):
     params: DominantParams = DEFAULT_DOMINANT
 
-    def play(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
-        if self.goalie:
-            return guard(perception, self.body, self.field, ball, self.max_kick)
-        if nearest_field_player(perception, ball) == perception.me.number:
-            return shoot(perception, self.body, self.field, ball, self.max_kick)
-        attack = we_attack(perception, ball)
+    def target(self, perception: Perception, ball: Point, attack: bool) -> Point:
         poses, opp = poses_of(perception)
-        t = receiving_point(self.field, poses, opp, 0, ball, attack, self.body, self.max_kick, self.params)
-        heading = math.atan2(ball.y - t.y, ball.x - t.x)
-        cmd = go_to(perception, self.body, Pose(t.x, t.y, heading))
-        return cmd, Annotation("P", positioning_target=t, mode="attack" if attack else "defend")
+        return receiving_point(self.field, poses, opp, 0, ball, attack, self.body, self.max_kick, self.params)
 
 
 def make_dominant(

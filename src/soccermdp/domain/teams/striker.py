@@ -10,14 +10,16 @@ with the strongest kick.
 from __future__ import annotations
 
 import math
+from abc import abstractmethod
 
 from soccermdp.domain.config import FieldSpec
-from soccermdp.domain.frame import Point
+from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.sim.types import Annotation, BodySpec, KickCandidate, Perception, RobotCommand
 from soccermdp.domain.skills.areas import opponent_goal_centre
 from soccermdp.domain.skills.goalie import keep_goal
+from soccermdp.domain.skills.goto import go_to
 from soccermdp.domain.skills.kick import approach_and_kick
-from soccermdp.domain.teams.base import is_goalie
+from soccermdp.domain.teams.base import TeamBrain, is_goalie
 
 
 def nearest_field_player(perception: Perception, ball: Point) -> int:
@@ -59,3 +61,38 @@ def guard(
     act = keep_goal(perception, body, field, ball, None, distance)
     mode = "clear" if act.clearing else "guard"
     return act.command, Annotation("G", positioning_target=act.target, mode=mode)
+
+
+def we_attack(perception: Perception, ball: Point) -> bool:
+    """Whether our nearest robot is at least as close to the ball as theirs."""
+    ours = min(
+        (r.pose.point.distance_to(ball) for r in (perception.me, *perception.teammates) if not r.penalised),
+        default=math.inf,
+    )
+    theirs = min(
+        (r.pose.point.distance_to(ball) for r in perception.opponents if not r.penalised), default=math.inf
+    )
+    return ours <= theirs
+
+
+class PositioningBaseline(TeamBrain):
+    """A baseline from the related work: chaser kicking, its own positioning rule.
+
+    The goalie guards, the field player nearest the ball shoots at the goal
+    centre with the longest kick, every other field player walks to
+    :meth:`target` facing the ball; the baselines differ only in that target.
+    """
+
+    @abstractmethod
+    def target(self, perception: Perception, ball: Point, attack: bool) -> Point: ...
+
+    def play(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
+        if self.goalie:
+            return guard(perception, self.body, self.field, ball, self.max_kick)
+        if nearest_field_player(perception, ball) == perception.me.number:
+            return shoot(perception, self.body, self.field, ball, self.max_kick)
+        attack = we_attack(perception, ball)
+        t = self.target(perception, ball, attack)
+        heading = math.atan2(ball.y - t.y, ball.x - t.x)
+        cmd = go_to(perception, self.body, Pose(t.x, t.y, heading))
+        return cmd, Annotation("P", positioning_target=t, mode="attack" if attack else "defend")

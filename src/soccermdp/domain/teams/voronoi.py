@@ -18,19 +18,16 @@ chaser's (:mod:`soccermdp.domain.teams.striker`).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from soccermdp.domain.config import FieldSpec, Preset
-from soccermdp.domain.frame import Point, Pose
-from soccermdp.domain.sim.types import Annotation, BodySpec, Perception, RobotCommand
-from soccermdp.domain.skills.goto import go_to
-from soccermdp.domain.teams.base import TeamBrain
+from soccermdp.domain.frame import Point
+from soccermdp.domain.sim.types import BodySpec, Perception
 from soccermdp.domain.teams.passing import FloatArray
 from soccermdp.domain.teams.samples import field_samples
-from soccermdp.domain.teams.striker import guard, nearest_field_player, shoot
+from soccermdp.domain.teams.striker import PositioningBaseline
 
 
 @dataclass(frozen=True, slots=True)
@@ -76,18 +73,6 @@ def attraction_point(
     return Point(float(c[0]), float(c[1]))
 
 
-def we_attack(perception: Perception, ball: Point) -> bool:
-    """Whether our nearest robot is at least as close to the ball as theirs."""
-    ours = min(
-        (r.pose.point.distance_to(ball) for r in (perception.me, *perception.teammates) if not r.penalised),
-        default=math.inf,
-    )
-    theirs = min(
-        (r.pose.point.distance_to(ball) for r in perception.opponents if not r.penalised), default=math.inf
-    )
-    return ours <= theirs
-
-
 def all_robots(perception: Perception) -> FloatArray:
     """(n, 2) positions of every robot on the field, this robot first."""
     rows = [(perception.me.pose.x, perception.me.pose.y)]
@@ -96,19 +81,11 @@ def all_robots(perception: Perception) -> FloatArray:
     return np.array(rows, dtype=np.float64)
 
 
-class VoronoiBrain(TeamBrain):
+class VoronoiBrain(PositioningBaseline):
     params: VoronoiParams = DEFAULT_VORONOI
 
-    def play(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
-        if self.goalie:
-            return guard(perception, self.body, self.field, ball, self.max_kick)
-        if nearest_field_player(perception, ball) == perception.me.number:
-            return shoot(perception, self.body, self.field, ball, self.max_kick)
-        attack = we_attack(perception, ball)
-        t = attraction_point(self.field, all_robots(perception), 0, ball, attack, self.params)
-        heading = math.atan2(ball.y - t.y, ball.x - t.x)
-        cmd = go_to(perception, self.body, Pose(t.x, t.y, heading))
-        return cmd, Annotation("P", positioning_target=t, mode="attack" if attack else "defend")
+    def target(self, perception: Perception, ball: Point, attack: bool) -> Point:
+        return attraction_point(self.field, all_robots(perception), 0, ball, attack, self.params)
 
 
 def make_voronoi(
