@@ -59,8 +59,7 @@ def one_match(team: str, duration: float, seed: int, processes: bool) -> tuple[f
         wall = time.perf_counter() - t
         trips = [x for v in pool.think_times.values() for x in v]
         return result.sim_time / wall, trips
-    factory = get_team(team).make if ":" not in team else None
-    assert factory is not None
+    factory = get_team(team).make  # in process: a registered team
     brains: dict[RobotKey, Brain] = {k: factory(k.number, p, streams.brains[k]) for k in keys}
     t = time.perf_counter()
     result = run_match(config, start, LocalBrains(brains), [], streams=streams)

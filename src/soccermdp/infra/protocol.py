@@ -85,13 +85,18 @@ def _no_constant(name: str) -> float:
     raise ValueError(f"{name} is not a JSON number")
 
 
-def _num(obj: dict[str, Any], key: str, limit: float = math.inf) -> float:
-    v = obj.get(key, 0.0)
+def _finite(what: str, v: Any, limit: float = math.inf) -> float:
+    """``v`` as a float; a :class:`ProtocolError` naming ``what`` unless a finite number within limit."""
     if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-        raise ProtocolError("bad_message", f"'{key}' must be a finite number")
+        raise ProtocolError("bad_message", f"'{what}' must be a finite number")
     if abs(v) > limit:
-        raise ProtocolError("bad_message", f"'{key}' is out of range (|{key}| <= {limit:g})")
+        raise ProtocolError("bad_message", f"'{what}' is out of range (|{what}| <= {limit:g})")
     return float(v)
+
+
+def _num(obj: dict[str, Any], key: str, limit: float = math.inf) -> float:
+    """Member ``key`` of ``obj`` (0 when absent) as a finite float."""
+    return _finite(key, obj.get(key, 0.0), limit)
 
 
 # --- handshake -------------------------------------------------------------------------
@@ -186,7 +191,7 @@ def _robot_from(o: Any) -> SeenRobot:
     pose = o.get("pose")
     if not (isinstance(pose, list) and len(pose) == 3):
         raise ProtocolError("bad_message", "a robot's 'pose' must be [x, y, theta]")
-    x, y, th = (_num({"v": v}, "v") for v in pose)
+    x, y, th = (_finite("pose", v) for v in pose)
     number = o.get("number")
     if isinstance(number, bool) or not isinstance(number, int):
         raise ProtocolError("bad_message", "a robot's 'number' must be an integer")
@@ -269,7 +274,7 @@ def _cand_from(v: Any) -> KickCandidate | None:
         return None
     if not (isinstance(v, list) and len(v) == 3):
         raise ProtocolError("bad_message", "a kick candidate must be [x, y, q]")
-    x, y, q = (_num({"v": e}, "v") for e in v)
+    x, y, q = (_finite("kick candidate", e) for e in v)
     return KickCandidate(Point(x, y), q)
 
 
@@ -294,7 +299,7 @@ def annotation_from(o: Any) -> Annotation:
     if target is not None:
         if not (isinstance(target, list) and len(target) == 2):
             raise ProtocolError("bad_message", "'positioning_target' must be [x, y] or null")
-        pt = Point(_num({"v": target[0]}, "v"), _num({"v": target[1]}, "v"))
+        pt = Point(_finite("positioning_target", target[0]), _finite("positioning_target", target[1]))
     mode = o.get("mode")
     if mode is not None and (not isinstance(mode, str) or len(mode) > 16):
         raise ProtocolError("bad_message", "'mode' must be a short string (e.g. 'attack', 'defend') or null")

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from typing import IO
 
 from soccermdp.domain.sim.types import STAND, Annotation, Perception, RobotCommand, RobotKey
-from soccermdp.infra.robot_server import RobotServer
+from soccermdp.infra.robot_server import Reply, RobotServer
 
 
 @dataclass(frozen=True, slots=True)
@@ -33,6 +33,9 @@ class Timing:
 class RemoteBrains:
     """Asks robot processes through a running :class:`RobotServer`."""
 
+    #: Decision instants without an answer during which a robot keeps its last command.
+    patience = 1
+
     def __init__(self, server: RobotServer, timing: Timing | None = None) -> None:
         self.server = server
         self.timing = timing or Timing()
@@ -43,29 +46,27 @@ class RemoteBrains:
         #: Wall seconds each answer took (for benchmarks and tests), per robot.
         self.think_times: dict[RobotKey, list[float]] = {}
 
+    def _answer(self, key: RobotKey, reply: Reply | None) -> tuple[RobotCommand, Annotation]:
+        """The reply's command, or, without one, the last command for a while, then standing."""
+        if reply is not None:
+            self._last[key] = (reply.command, reply.annotation)
+            self._missed[key] = 0
+            self.think_times.setdefault(key, []).append(reply.think_time)
+            return reply.command, reply.annotation
+        missed = self._missed.get(key, 0) + 1
+        self._missed[key] = missed
+        last = self._last.get(key)
+        if last is not None and missed <= self.patience:
+            return last
+        return STAND, last[1] if last is not None else Annotation(role="?")
+
     def think(self, requests: Sequence[tuple[RobotKey, Perception]]) -> list[tuple[RobotCommand, Annotation]]:
         self.seq += 1
         replies = self.server.exchange(dict(requests), self.seq, self.timing.timeout)
-        out: list[tuple[RobotCommand, Annotation]] = []
-        delays: list[float] = []
-        for key, _ in requests:
-            r = replies.get(key)
-            if r is not None:
-                self._last[key] = (r.command, r.annotation)
-                self._missed[key] = 0
-                self.think_times.setdefault(key, []).append(r.think_time)
-                out.append((r.command, r.annotation))
-                delays.append(r.think_time * self.timing.cpu_factor)
-                continue
-            missed = self._missed.get(key, 0) + 1
-            self._missed[key] = missed
-            last = self._last.get(key)
-            if last is not None and missed <= 1:
-                out.append(last)
-            else:
-                out.append((STAND, last[1] if last is not None else Annotation(role="?")))
-            delays.append(0.0)
-        self._delays = delays
+        out = [self._answer(key, replies.get(key)) for key, _ in requests]
+        self._delays = [
+            replies[key].think_time * self.timing.cpu_factor if key in replies else 0.0 for key, _ in requests
+        ]
         return out
 
     def delays(self) -> list[float]:
@@ -84,29 +85,15 @@ class RealtimeBrains(RemoteBrains):
     that thinks longer than a decision period acts late (and on old news).
     """
 
+    #: The previous instant's answer may still be on its way: keep going a little longer.
+    patience = 2
+
     def think(self, requests: Sequence[tuple[RobotKey, Perception]]) -> list[tuple[RobotCommand, Annotation]]:
         arrived = self.server.poll()
         self.seq += 1
         self.server.post(dict(requests), self.seq)
-        out: list[tuple[RobotCommand, Annotation]] = []
-        for key, _ in requests:
-            r = arrived.get(key)
-            if r is not None:
-                self._last[key] = (r.command, r.annotation)
-                self._missed[key] = 0
-                self.think_times.setdefault(key, []).append(r.think_time)
-                out.append((r.command, r.annotation))
-                continue
-            missed = self._missed.get(key, 0) + 1
-            self._missed[key] = missed
-            last = self._last.get(key)
-            # the previous instant's answer may still be on its way: keep going, then stop
-            if last is not None and missed <= 2:
-                out.append(last)
-            else:
-                out.append((STAND, last[1] if last is not None else Annotation(role="?")))
         self._delays = [0.0] * len(requests)
-        return out
+        return [self._answer(key, arrived.get(key)) for key, _ in requests]
 
 
 def launch_robot(
