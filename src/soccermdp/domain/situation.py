@@ -46,33 +46,40 @@ class Situation:
     _opp_xy: np.ndarray = dc_field(init=False, repr=False)
 
     def __post_init__(self) -> None:
+        # Hot path (every robot, ten times a second): plain comparisons, one array per team.
         f = self.field
-        lim_x = f.half_length + OUTSIDE_MARGIN
-        lim_y = f.half_width + OUTSIDE_MARGIN
+        lim_x = 0.5 * f.length + OUTSIDE_MARGIN
+        lim_y = 0.5 * f.width + OUTSIDE_MARGIN
         b = self.ball
         # chained comparisons are False for NaN and catch +-inf: one test for "finite and near the field"
         if not (-lim_x <= b.x <= lim_x and -lim_y <= b.y <= lim_y):
             _check_point("ball", b.x, b.y, f)
+        isfinite = math.isfinite
         for team, robots in (("own", self.own), ("opp", self.opp)):
-            if len(robots) == 0:
+            if not robots:
                 raise InputError(team, "the team is empty")
-            seen: set[int] = set()
             goalies = 0
-            xy: list[tuple[float, float]] = []
+            xy: list[float] = []
             for k, r in enumerate(robots):
-                if r.id in seen:
-                    raise InputError(f"{team}[{k}].id", f"duplicate robot id {r.id}")
-                seen.add(r.id)
                 p = r.pose
-                if not (-lim_x <= p.x <= lim_x and -lim_y <= p.y <= lim_y):
-                    _check_point(f"{team}[{k}].pose", p.x, p.y, f)
-                if not math.isfinite(p.theta):
+                x, y = p.x, p.y
+                if not (-lim_x <= x <= lim_x and -lim_y <= y <= lim_y):
+                    _check_point(f"{team}[{k}].pose", x, y, f)
+                if not isfinite(p.theta):
                     raise InputError(f"{team}[{k}].pose", "heading must be a finite number")
-                if r.speed is not None and (not math.isfinite(r.speed) or r.speed <= 0.0):
+                if r.speed is not None and (not isfinite(r.speed) or r.speed <= 0.0):
                     raise InputError(f"{team}[{k}].speed", f"must be a finite number > 0, got {r.speed!r}")
-                goalies += r.goalie
+                if r.goalie:
+                    goalies += 1
                 if not r.penalised:
-                    xy.append((p.x, p.y))
+                    xy.append(x)
+                    xy.append(y)
+            if len({r.id for r in robots}) != len(robots):
+                seen: set[int] = set()
+                for k, r in enumerate(robots):
+                    if r.id in seen:
+                        raise InputError(f"{team}[{k}].id", f"duplicate robot id {r.id}")
+                    seen.add(r.id)
             if goalies > 1:
                 raise InputError(team, f"{goalies} robots are marked goalie; a team has at most one")
             arr = np.array(xy, dtype=np.float64).reshape(-1, 2)

@@ -130,10 +130,56 @@ def test_unseen_ball_decides_from_the_last_seen_one() -> None:
     assert unseen.chosen_kick == seen.chosen_kick
 
 
-def test_goalie_guards_and_annotates_the_teams_kicks() -> None:
-    d = _decide(OWN, BALL)
-    _, ann = make_mdp(1, PRESET, np.random.default_rng(0)).think(_view(OWN, 1, BALL))
+class _AlwaysDeciding(MdpBrain):
+    """The goalie as it was before the guarding shortcut: it runs the core every think."""
+
+    def _guarding(self, perception: Perception, ball: Point) -> bool:
+        return False
+
+
+def test_guarding_goalie_skips_the_core_and_acts_the_same() -> None:
+    rng = np.random.default_rng(4)
+    guards = clears = 0
+    for k in range(60):
+        own = dict(OWN)
+        own[1] = Pose(-2.7 + rng.uniform(0, 0.5), rng.uniform(-0.6, 0.6), rng.uniform(-1, 1))
+        if k % 2:  # near the goal, sometimes off the field: clears and guards
+            ball = Point(rng.uniform(-3.2, -2.0), rng.uniform(-1.5, 1.5))
+        else:
+            ball = Point(rng.uniform(-3.2, 3.2), rng.uniform(-2.2, 2.2))
+        cmd, ann = make_mdp(1, PRESET, np.random.default_rng(0)).think(_view(own, 1, ball))
+        ref_cmd, ref = _AlwaysDeciding(1, PRESET, np.random.default_rng(0), SPEC).think(_view(own, 1, ball))
+        assert cmd == ref_cmd
+        assert ann.mode == ref.mode
+        assert ann.positioning_target == ref.positioning_target
+        if ann.mode == "guard":
+            assert ann.chosen_kick is None
+            assert ann.value is None
+            assert len(ann.kicks) == 0
+            guards += 1
+        else:
+            assert ann == ref
+            assert ann.mode == "clear"
+            assert len(ann.kicks) == 96
+            clears += 1
+    assert guards > 0
+    assert clears > 0
+
+
+def test_clearing_goalie_kicks_the_cores_best_kick() -> None:
+    own = dict(OWN)
+    ball = Point(-2.6, 0.3)  # in the penalty area, near the goalie
+    d = _decide(own, ball)
+    _, ann = make_mdp(1, PRESET, np.random.default_rng(0)).think(_view(own, 1, ball))
     assert ann.role == "G"
-    assert ann.mode == "guard"
+    assert ann.mode == "clear"
     assert ann.chosen_kick is not None
     assert ann.chosen_kick.target == d.kicks.best_kick.target
+
+
+def test_lone_goalie_acts_as_before() -> None:
+    own = {1: OWN[1]}
+    for ball in (BALL, Point(-2.6, 0.3)):
+        cmd, ann = make_mdp(1, PRESET, np.random.default_rng(0)).think(_view(own, 1, ball))
+        ref_cmd, ref = _AlwaysDeciding(1, PRESET, np.random.default_rng(0), SPEC).think(_view(own, 1, ball))
+        assert (cmd, ann) == (ref_cmd, ref)

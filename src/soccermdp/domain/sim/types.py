@@ -11,9 +11,12 @@ mirrors anything.
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from enum import Enum
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING, Protocol, overload
+
+import numpy as np
 
 from soccermdp.domain.frame import Point, Pose
 
@@ -133,13 +136,70 @@ class Annotation:
     """
 
     role: str
-    kicks: tuple[KickCandidate, ...] = ()
+    #: Every kick evaluated (a tuple, or the lazy :class:`KickCandidates`).
+    kicks: Sequence[KickCandidate] = ()
     chosen_kick: KickCandidate | None = None
     opponent_kick: KickCandidate | None = None
     positioning_target: Point | None = None
     mode: str | None = None  # "attack" / "defend" for positioning robots
     #: The ball-control value the decision was taken on (team frame), for the viewer's heatmap.
     value: BallControlValue | None = field(default=None, compare=False, repr=False)
+
+
+class KickCandidates(Sequence[KickCandidate]):
+    """Every evaluated kick as arrays, read as a sequence of :class:`KickCandidate`.
+
+    A kicker evaluates 96 kicks ten times a second and almost nobody looks at
+    them (only a log or a viewer does): the objects are made on access, not
+    per decision.  Compares equal to any sequence with the same candidates.
+    """
+
+    __slots__ = ("_q", "_xy")
+
+    def __init__(self, targets: np.ndarray, q: np.ndarray) -> None:
+        """``targets``: (n, 2) ideal targets; ``q``: (n,) values (both copied read-only)."""
+        xy = np.array(targets, dtype=np.float64).reshape(-1, 2)
+        qq = np.array(q, dtype=np.float64).reshape(-1)
+        if xy.shape[0] != qq.shape[0]:
+            raise ValueError(f"{xy.shape[0]} targets but {qq.shape[0]} values")
+        xy.setflags(write=False)
+        qq.setflags(write=False)
+        self._xy = xy
+        self._q = qq
+
+    def __len__(self) -> int:
+        return int(self._q.shape[0])
+
+    @overload
+    def __getitem__(self, i: int) -> KickCandidate: ...
+    @overload
+    def __getitem__(self, i: slice) -> tuple[KickCandidate, ...]: ...
+    def __getitem__(self, i: int | slice) -> KickCandidate | tuple[KickCandidate, ...]:
+        if isinstance(i, slice):
+            return tuple(self)[i]
+        x, y = self._xy[i].tolist()
+        return KickCandidate(Point(x, y), float(self._q[i]))
+
+    def __iter__(self) -> Iterator[KickCandidate]:
+        for (x, y), q in zip(self._xy.tolist(), self._q.tolist(), strict=True):
+            yield KickCandidate(Point(x, y), q)
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, KickCandidates):
+            return bool(np.array_equal(self._xy, other._xy) and np.array_equal(self._q, other._q))
+        if isinstance(other, Sequence):
+            return tuple(self) == tuple(other)
+        return NotImplemented
+
+    def __hash__(self) -> int:
+        return hash(tuple(self))
+
+    def __repr__(self) -> str:
+        return f"KickCandidates({len(self)} kicks)"
+
+    def rows(self) -> list[list[float]]:
+        """[[x, y, q], ...]: the wire and log form, without the objects."""
+        return np.column_stack((self._xy, self._q)).tolist()  # type: ignore[no-any-return]
 
 
 @dataclass(frozen=True, slots=True)

@@ -31,20 +31,22 @@ import numpy as np
 from soccermdp.domain.config import Preset
 from soccermdp.domain.decision import Decision, DecisionMaker
 from soccermdp.domain.frame import Point, Pose
+from soccermdp.domain.kicking import clamp_ball
 from soccermdp.domain.roles import Role
 from soccermdp.domain.sim.types import (
     Annotation,
     BodySpec,
     KickCandidate,
+    KickCandidates,
     Perception,
     RobotCommand,
     SeenRobot,
 )
 from soccermdp.domain.situation import RobotState, Situation
-from soccermdp.domain.skills.goalie import keep_goal
+from soccermdp.domain.skills.goalie import keep_goal, should_clear
 from soccermdp.domain.skills.goto import go_to
 from soccermdp.domain.skills.kick import approach_and_kick
-from soccermdp.domain.teams.base import TeamBrain, is_goalie
+from soccermdp.domain.teams.base import GOALIE_NUMBER, TeamBrain, is_goalie
 from soccermdp.domain.teams.priority import formation_target
 from soccermdp.domain.teams.striker import shoot
 
@@ -62,21 +64,28 @@ def _clamp(preset: Preset, x: float, y: float) -> tuple[float, float]:
     return min(max(x, -hx), hx), min(max(y, -hy), hy)
 
 
-def _state(preset: Preset, r: SeenRobot) -> RobotState:
-    x, y = _clamp(preset, r.pose.x, r.pose.y)
-    return RobotState(r.number, Pose(x, y, r.pose.theta), goalie=is_goalie(r), penalised=r.penalised)
-
-
 #: Stands in for an unseen opponent team: penalised robots count for nothing.
 _NOBODY = (RobotState(-1, Pose(0.0, 0.0), penalised=True),)
 
 
 def situation_of(perception: Perception, preset: Preset, ball: Point) -> Situation:
     """The decision core's input, from one robot's perception (own frame)."""
-    own = tuple(_state(preset, r) for r in (perception.me, *perception.teammates))
-    opp = tuple(_state(preset, r) for r in perception.opponents) or _NOBODY
-    bx, by = _clamp(preset, ball.x, ball.y)
-    return Situation(preset.field, preset.decision, Point(bx, by), own, opp, preset.robot_speed)
+    f = preset.field
+    hx = 0.5 * f.length + CLAMP_MARGIN
+    hy = 0.5 * f.width + CLAMP_MARGIN
+
+    def state(r: SeenRobot) -> RobotState:
+        p = r.pose
+        if not (-hx <= p.x <= hx and -hy <= p.y <= hy):  # rare: clamp (NaN stays NaN and is refused)
+            p = Pose(min(max(p.x, -hx), hx), min(max(p.y, -hy), hy), p.theta)
+        return RobotState(r.number, p, r.goalie or r.number == GOALIE_NUMBER, r.penalised)
+
+    me = perception.me
+    own = (state(me), *[state(r) for r in perception.teammates])
+    opp = tuple([state(r) for r in perception.opponents]) or _NOBODY
+    if not (-hx <= ball.x <= hx and -hy <= ball.y <= hy):
+        ball = Point(*_clamp(preset, ball.x, ball.y))
+    return Situation(f, preset.decision, ball, own, opp, preset.robot_speed)
 
 
 @dataclass(frozen=True, slots=True)
@@ -99,6 +108,10 @@ class MdpBrain(TeamBrain):
         self.last_decision: Decision | None = None
 
     def play(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
+        on_field = clamp_ball(self.field, ball)  # the ball as the core sees it
+        if self._guarding(perception, on_field):
+            act = keep_goal(perception, self.body, self.field, on_field, None, self.max_kick)
+            return act.command, Annotation("G", positioning_target=act.target, mode="guard")
         d = self.maker.decide(situation_of(perception, self.preset, ball))
         self.last_decision = d
         ev = d.kicks
@@ -149,6 +162,18 @@ class MdpBrain(TeamBrain):
             "G", (), KickCandidate(best.target, best.q), opp_kick, act.target, "guard", d.value
         )
 
+    def _guarding(self, perception: Perception, ball: Point) -> bool:
+        """A goalie that will not clear acts on nothing the decision core says: it skips it.
+
+        True when this robot is the goalie, a teammate field player is on the field (so
+        the core's roles would make it goalie, not kicker) and the ball is not one to
+        come out for.  Saves a third of the team's solves; only the annotation differs.
+        """
+        me = perception.me
+        if not is_goalie(me) or should_clear(self.field, me.pose.point, ball):
+            return False
+        return any(not (r.penalised or is_goalie(r)) for r in perception.teammates)
+
     def _chosen(self, d: Decision) -> int:
         """The kick to take: the best one, unless the committed one is still as good."""
         ev = d.kicks
@@ -160,11 +185,8 @@ class MdpBrain(TeamBrain):
         return ev.best
 
 
-def _candidates(d: Decision) -> tuple[KickCandidate, ...]:
-    ev = d.kicks
-    xs = ev.targets[:, 0].tolist()
-    ys = ev.targets[:, 1].tolist()
-    return tuple(KickCandidate(Point(x, y), q) for x, y, q in zip(xs, ys, ev.q_us.tolist(), strict=True))
+def _candidates(d: Decision) -> KickCandidates:
+    return KickCandidates(d.kicks.targets, d.kicks.q_us)
 
 
 def make_mdp(number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None) -> MdpBrain:
