@@ -310,21 +310,60 @@ def evaluate_kicks(
     for a in range(n_angles):
         theta = a * (2.0 * math.pi / n_angles)
         for dist in sorted(distances):
-            t = (z[0] + dist * math.cos(theta), z[1] + dist * math.sin(theta))
-            ex: XY | None = None
-            if t[0] >= f.hx and abs(crossing_y(z, t, f.hx)) <= f.hg:
-                outcome, qu, qt = "goal", 1.0, 1.0
-            elif t[0] <= -f.hx and abs(crossing_y(z, t, -f.hx)) <= f.hg:
-                outcome, qu, qt = "own_goal", -1.0, -1.0
-            elif not in_field(f, *t):
-                ex = exit_point(f, z, t)
-                outcome = "out"
-                qu = interpolate(g, v.opp, *ex)  # the opponents throw in after our kick
-                qt = interpolate(g, v.own, *ex)  # and we after theirs
-            else:
-                outcome = "field"
-                qu = qt = expected_value(g, v, t[0], t[1], own, opp)
+            t, outcome, qu, qt, ex = one_kick(f, g, v, z, theta, dist, own, opp)
             out.append(KickRef(len(out), a, theta, dist, t, outcome, qu, qt, ex))
+    return out
+
+
+def one_kick(
+    f: Field, g: Grid, v: Value, z: XY, theta: float, dist: float, own: Sequence[XY], opp: Sequence[XY]
+) -> tuple[XY, str, float, float, XY | None]:
+    """(target, outcome, Q ours, Q theirs, exit point) of one ideal kick from z (on the field)."""
+    t = (z[0] + dist * math.cos(theta), z[1] + dist * math.sin(theta))
+    if t[0] >= f.hx and abs(crossing_y(z, t, f.hx)) <= f.hg:
+        return t, "goal", 1.0, 1.0, None
+    if t[0] <= -f.hx and abs(crossing_y(z, t, -f.hx)) <= f.hg:
+        return t, "own_goal", -1.0, -1.0, None
+    if not in_field(f, *t):
+        ex = exit_point(f, z, t)
+        # the opponents throw in after our kick, and we after theirs
+        return t, "out", interpolate(g, v.opp, *ex), interpolate(g, v.own, *ex), ex
+    q = expected_value(g, v, t[0], t[1], own, opp)
+    return t, "field", q, q, None
+
+
+def scattered_kicks(
+    f: Field,
+    g: Grid,
+    v: Value,
+    ball: XY,
+    distances: Sequence[float],
+    n_angles: int,
+    own: Sequence[XY],
+    opp: Sequence[XY],
+    angle_sd: float,
+    distance_sd: float,
+) -> list[tuple[float, float]]:
+    """(Q ours, Q theirs) of every kick averaged over its scatter (docs/model.md).
+
+    The scatter is a Gaussian in direction (sd ``angle_sd``) and relative distance
+    (sd ``distance_sd``), integrated with the 3-point Gauss-Hermite rule per axis:
+    nodes -sqrt(3), 0, sqrt(3) with weights 1/6, 2/3, 1/6; distances below 0 are 0.
+    """
+    nodes = ((-math.sqrt(3.0), 1.0 / 6.0), (0.0, 2.0 / 3.0), (math.sqrt(3.0), 1.0 / 6.0))
+    z = clamp_to_field(f, *ball)
+    out = []
+    for a in range(n_angles):
+        theta = a * (2.0 * math.pi / n_angles)
+        for dist in sorted(distances):
+            qu = qt = 0.0
+            for na, wa in nodes:
+                for nd, wd in nodes:
+                    d = max(0.0, dist * (1.0 + distance_sd * nd))
+                    _, _, u, th, _ = one_kick(f, g, v, z, theta + angle_sd * na, d, own, opp)
+                    qu += wa * wd * u
+                    qt += wa * wd * th
+            out.append((qu, qt))
     return out
 
 

@@ -79,6 +79,11 @@ class DecisionParams:
     #: Eq. 19 weighs both outcomes of the race to the ball; False keeps only ours (Q(m) =
     #: EVm(x_max)): an ablation, to measure what the defensive term earns.
     opponent_term: bool = True
+    #: Kick scatter the kicking decision expects: direction (rad) and relative distance
+    #: standard deviations.  0 (the default) is MODEL.md's ideal kick; > 0 scores every kick
+    #: by its expected Q over that Gaussian scatter (docs/model.md, "Kicks under scatter").
+    kick_angle_sd: float = 0.0
+    kick_distance_sd: float = 0.0
 
     def __post_init__(self) -> None:
         _finite_positive("cell", self.cell)
@@ -96,6 +101,17 @@ class DecisionParams:
             raise InputError("angles", f"must be a positive integer, got {self.angles!r}")
         if not math.isfinite(self.min_reach) or self.min_reach < 0.0:
             raise InputError("min_reach", f"must be a finite number >= 0, got {self.min_reach!r}")
+        for key, v, top in (
+            ("kick_angle_sd", self.kick_angle_sd, 1.0),
+            ("kick_distance_sd", self.kick_distance_sd, 0.5),
+        ):
+            if not math.isfinite(v) or not 0.0 <= v <= top:
+                raise InputError(key, f"must be a number in [0, {top:g}], got {v!r}")
+
+    @property
+    def scatter(self) -> bool:
+        """Whether kicks are scored over a scatter (False: MODEL.md's ideal kicks)."""
+        return self.kick_angle_sd > 0.0 or self.kick_distance_sd > 0.0
 
     @property
     def r_max(self) -> float:

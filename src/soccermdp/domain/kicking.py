@@ -100,6 +100,33 @@ def clamp_ball(field: FieldSpec, ball: Point) -> Point:
     )
 
 
+#: Gauss-Hermite rule for a standard normal: nodes and weights, exact for polynomials of degree <= 5.
+_GH_NODES = np.array([-math.sqrt(3.0), 0.0, math.sqrt(3.0)])
+_GH_WEIGHTS = np.array([1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0])
+
+
+@lru_cache(maxsize=64)
+def scatter_set(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
+    """(angles, distances) of the perturbed kicks: every kick's 3 directions and 3 distances.
+
+    Angle ``a * 3 + i`` is ``angles[a] + kick_angle_sd * node[i]``; distance ``s * 3 + j``
+    is ``dists[s] * (1 + kick_distance_sd * node[j])``, at least 0 (as the engine clips).
+    """
+    angles, dists = kick_set(params)
+    a = (angles[:, None] + params.kick_angle_sd * _GH_NODES[None, :]).reshape(-1)
+    d = np.maximum(0.0, dists[:, None] * (1.0 + params.kick_distance_sd * _GH_NODES[None, :])).reshape(-1)
+    a.setflags(write=False)
+    d.setflags(write=False)
+    return a, d
+
+
+def _expected(q: np.ndarray, na: int, ns: int) -> np.ndarray:
+    """Weighted mean over each kick's 3 x 3 perturbations (kick order: angle-major)."""
+    w = _GH_WEIGHTS
+    out: np.ndarray = np.einsum("aisj,i,j->as", q.reshape(na, 3, ns, 3), w, w).reshape(-1)
+    return out
+
+
 def evaluate_kicks(
     field: FieldSpec,
     params: DecisionParams,
@@ -108,13 +135,25 @@ def evaluate_kicks(
     own_xy: np.ndarray,
     opp_xy: np.ndarray,
 ) -> KickEvaluation:
-    """Q of every kick from ``ball`` with every robot where it is now."""
+    """Q of every kick from ``ball`` with every robot where it is now.
+
+    With a kick scatter in ``params``, ``q_us``/``q_them`` are each kick's expected Q
+    over the scatter (3 x 3 Gauss-Hermite points); targets and outcomes stay the ideal ones.
+    """
     z = clamp_ball(field, ball)
     angles, dists = kick_set(params)
     g = value.grid
+    hl, hw, hg = field.half_length, field.half_width, 0.5 * field.goal_width
+    v0, v1 = value.own, value.opp
     targets, q_us, q_them, outcomes = kernels.kick_values(
-        z.x, z.y, dists, angles, field.half_length, field.half_width, 0.5 * field.goal_width,
-        value.own, value.opp, g.xs[0], g.ys[0], g.dx, g.dy, own_xy, opp_xy,
+        z.x, z.y, dists, angles, hl, hw, hg, v0, v1, g.xs[0], g.ys[0], g.dx, g.dy, own_xy, opp_xy,
     )
+    if params.scatter:
+        sa, sd = scatter_set(params)
+        _, pu, pt, _ = kernels.kick_values(
+            z.x, z.y, sd, sa, hl, hw, hg, v0, v1, g.xs[0], g.ys[0], g.dx, g.dy, own_xy, opp_xy,
+        )
+        q_us = _expected(pu, angles.shape[0], dists.shape[0])
+        q_them = _expected(pt, angles.shape[0], dists.shape[0])
     best, worst = kernels.extreme_kicks(q_us, q_them, dists.shape[0], dists)
     return KickEvaluation(z, angles, dists, targets, q_us, q_them, outcomes, int(best), int(worst))

@@ -118,3 +118,23 @@ def test_the_installed_command_prints_no_traceback(tmp_path: Path) -> None:
     lines = p.stderr.strip().splitlines()
     assert len(lines) == 1
     assert lines[0].startswith("soccermdp tournament: error: --teams: unknown team 'zzz' (known: mdp, chaser")
+
+
+@pytest.mark.parametrize(
+    ("text", "names"),
+    [
+        ("mdp,chaser", ("mdp", "chaser")),
+        ("mdp, mdp@gamma=0.8,cell=0.25 ,chaser", ("mdp", "mdp@gamma=0.8,cell=0.25", "chaser")),
+        ("mdp@gamma=0.8,mdp@cell=0.25", ("mdp@gamma=0.8", "mdp@cell=0.25")),
+        ("mdp@kick_angle_sd=0.1,kick_distance_sd=0.1", ("mdp@kick_angle_sd=0.1,kick_distance_sd=0.1",)),
+    ],
+)
+def test_team_lists_keep_multi_key_variants_whole(text: str, names: tuple[str, ...]) -> None:
+    from soccermdp.infra.tournament.cli import _teams
+
+    assert _teams(text) == names
+
+
+def test_a_key_value_without_a_variant_is_an_unknown_team(capsys: pytest.CaptureFixture[str]) -> None:
+    err = tournament_error(capsys, "--teams", "chaser,gamma=0.8", "--matches", "2", "--out", "x.db")
+    assert "gamma=0.8" in err

@@ -24,10 +24,16 @@ def _teams(text: str | None) -> tuple[str, ...]:
         from soccermdp.infra.tournament.adapter import known_teams
 
         return tuple(known_teams())
-    names = tuple(t.strip() for t in text.split(","))
+    # "mdp,mdp@gamma=0.8,cell=0.25": a key=value piece continues the variant before it
+    names: list[str] = []
+    for piece in (t.strip() for t in text.split(",")):
+        if "=" in piece and "@" not in piece and names and "@" in names[-1]:
+            names[-1] += "," + piece
+        else:
+            names.append(piece)
     if any(not t for t in names):
         raise InputError("--teams", f"expected comma-separated team names, got {text!r}")
-    return names
+    return tuple(names)
 
 
 def config_from_args(args: argparse.Namespace) -> TournamentConfig:

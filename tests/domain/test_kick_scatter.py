@@ -1,0 +1,107 @@
+"""Kicks scored over their scatter: the expected Q equals a plain reference, and degrades gracefully."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from soccermdp.domain.config import DecisionParams
+from soccermdp.domain.decision import decide
+from soccermdp.domain.kicking import evaluate_kicks
+from soccermdp.errors import InputError
+from tests import strategies as strat
+from tests.domain import reference as ref
+
+EXACT = 1e-9
+sds = st.tuples(st.floats(0.0, 0.3), st.floats(0.0, 0.3))
+
+
+def _scattered(c: strat.Case, a_sd: float, d_sd: float) -> tuple[np.ndarray, np.ndarray, int, int]:
+    s = strat.to_situation(c)
+    s = replace(s, params=replace(s.params, kick_angle_sd=a_sd, kick_distance_sd=d_sd))
+    d = decide(s)
+    return d.kicks.q_us, d.kicks.q_them, d.kicks.best, d.kicks.worst
+
+
+@settings(max_examples=40, deadline=None)
+@given(strat.situations(), sds)
+def test_expected_q_equals_the_reference(c: strat.Case, sd: tuple[float, float]) -> None:
+    q_us, q_them, best, worst = _scattered(c, *sd)
+    r = strat.to_reference(c)
+    p = c.params
+    expect = ref.scattered_kicks(
+        strat.ref_field(c.field), r.grid, r.value, c.ball, p.kicks, p.angles,
+        strat.on_field_xy(c.own), strat.on_field_xy(c.opp), *sd,
+    )
+    for k, (qu, qt) in enumerate(expect):
+        assert float(q_us[k]) == pytest.approx(qu, abs=EXACT)
+        assert float(q_them[k]) == pytest.approx(qt, abs=EXACT)
+    assert float(q_us[best]) == pytest.approx(max(q for q, _ in expect), abs=EXACT)
+    assert float(q_them[worst]) == pytest.approx(min(q for _, q in expect), abs=EXACT)
+
+
+@settings(max_examples=30, deadline=None)
+@given(strat.situations())
+def test_no_scatter_is_the_ideal_kick(c: strat.Case) -> None:
+    ideal = decide(strat.to_situation(c)).kicks
+    q_us, q_them, best, worst = _scattered(c, 0.0, 0.0)
+    assert np.array_equal(q_us, ideal.q_us)
+    assert np.array_equal(q_them, ideal.q_them)
+    assert (best, worst) == (ideal.best, ideal.worst)
+
+
+@settings(max_examples=30, deadline=None)
+@given(strat.situations(), sds)
+def test_expected_q_lies_within_the_values_bounds(c: strat.Case, sd: tuple[float, float]) -> None:
+    q_us, q_them, _, _ = _scattered(c, *sd)
+    assert np.all(np.abs(q_us) <= 1.0 + EXACT)
+    assert np.all(np.abs(q_them) <= 1.0 + EXACT)
+
+
+def test_scatter_lowers_a_shot_that_grazes_the_post() -> None:
+    """A kick that just scores ideally misses sometimes under scatter; a central shot keeps its +1."""
+    c = strat.Case(
+        strat.FieldCase(6.0, 4.0, 1.4),
+        strat.ParamsCase(0.5, 0.9, (0.75, 1.5, 2.25, 3.0), 24, 0.0),
+        (1.5, 0.0),
+        (strat.RobotCase(1, -2.8, 0.0, goalie=True), strat.RobotCase(2, 1.2, 0.0)),
+        (strat.RobotCase(1, 2.8, 0.0, goalie=True), strat.RobotCase(2, 0.0, 1.0)),
+    )
+    ideal = decide(strat.to_situation(c)).kicks
+    q_us, _, _, _ = _scattered(c, math.radians(5.0), 0.1)
+    ns = ideal.distances.shape[0]
+    straight = 0 * ns + 3  # angle 0, 3 m: through the middle of the goal
+    assert ideal.q_us[straight] == 1.0
+    assert q_us[straight] == pytest.approx(1.0)
+    grazing = [k for k in range(ideal.q_us.shape[0]) if ideal.q_us[k] == 1.0 and q_us[k] < 1.0 - 1e-6]
+    assert grazing, "some ideal goals are not sure goals under scatter"
+
+
+@pytest.mark.parametrize(
+    ("key", "value"),
+    [("kick_angle_sd", -0.1), ("kick_angle_sd", math.nan), ("kick_angle_sd", 2.0), ("kick_distance_sd", 0.9)],
+)
+def test_bad_scatter_names_its_key(key: str, value: float) -> None:
+    with pytest.raises(InputError, match=key):
+        DecisionParams(**{key: value})  # type: ignore[arg-type]
+
+
+def test_evaluate_kicks_keeps_the_ideal_targets_and_outcomes() -> None:
+    c = strat.Case(
+        strat.FieldCase(6.0, 4.0, 1.4),
+        strat.ParamsCase(0.5, 0.9, (0.75, 1.5, 2.25, 3.0), 24, 0.0),
+        (0.3, -0.4),
+        (strat.RobotCase(2, 0.0, 0.0),),
+        (strat.RobotCase(2, 1.0, 0.5),),
+    )
+    s = strat.to_situation(c)
+    d = decide(s)
+    p = replace(s.params, kick_angle_sd=0.1, kick_distance_sd=0.1)
+    ev = evaluate_kicks(s.field, p, d.value, s.ball, s.own_xy, s.opp_xy)
+    assert np.array_equal(ev.targets, d.kicks.targets)
+    assert np.array_equal(ev.outcomes, d.kicks.outcomes)
