@@ -115,3 +115,22 @@ def test_opponent_term_changes_the_choice_somewhere() -> None:
         )
         differ += any(a.positioning[k].target != b.positioning[k].target for k in a.positioning)
     assert differ > 0
+
+
+def test_mdp_robust_decides_with_the_registered_scatter() -> None:
+    from soccermdp.domain.teams.registry import ROBUST_KICK_ANGLE_SD, ROBUST_KICK_DISTANCE_SD
+
+    brain = get_team("mdp-robust").make(2, PRESET, np.random.default_rng(0))
+    assert isinstance(brain, MdpBrain)
+    assert brain.preset.decision.kick_angle_sd == ROBUST_KICK_ANGLE_SD > 0.0
+    assert brain.preset.decision.kick_distance_sd == ROBUST_KICK_DISTANCE_SD > 0.0
+    _, ann = brain.think(_view(OWN, 2, BALL))
+    assert brain.last_decision is not None
+    d = brain.last_decision
+    assert ann.chosen_kick is not None
+    assert ann.chosen_kick.q == float(d.kicks.q_us[d.kicks.best])
+    # the scattered Q is what it decides on: it differs from the ideal one
+    ideal = get_team("mdp").make(2, PRESET, np.random.default_rng(0))
+    ideal.think(_view(OWN, 2, BALL))
+    assert ideal.last_decision is not None
+    assert not np.array_equal(d.kicks.q_us, ideal.last_decision.kicks.q_us)

@@ -32,6 +32,11 @@ class TeamSpec:
     make: BrainFactory
 
 
+#: The scatter ``mdp-robust`` expects: the realistic profile's kick noise (5 deg, 10 %) plus
+#: the kicker's heading error (own_theta 0.05 rad, alignment tolerance), rounded.
+ROBUST_KICK_ANGLE_SD = 0.1
+ROBUST_KICK_DISTANCE_SD = 0.1
+
 _TEAMS: tuple[TeamSpec, ...] = (
     TeamSpec(
         "mdp", "the paper's integrated MDP framework: decision core for kick, roles and positioning", make_mdp
@@ -52,6 +57,14 @@ _TEAMS: tuple[TeamSpec, ...] = (
         "dominant",
         "positioning for passes inside dominant regions (Nakanishi et al. 2008); chaser kicking",
         make_dominant,
+    ),
+    TeamSpec(
+        "mdp-robust",
+        "mdp whose kicking decision scores every kick over the realistic kick scatter"
+        " (0.1 rad, 10 %; docs/model.md): our improvement",
+        mdp_variant(
+            MdpVariant(), {"kick_angle_sd": ROBUST_KICK_ANGLE_SD, "kick_distance_sd": ROBUST_KICK_DISTANCE_SD}
+        ),
     ),
     # ablations of the paper's framework (docs/teams.md)
     TeamSpec(

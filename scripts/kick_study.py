@@ -1,0 +1,120 @@
+"""How each team's kicks go, read from match logs: the evidence behind docs/results.md's kicking study.
+
+    .venv/bin/python scripts/kick_study.py LOG.jsonl.gz [LOG ...]
+
+Per team over all logs: strikes (kicks that met the ball), misses (kicks started with the
+ball out of reach), strikes per minute of play, the share of strikes after which the same
+team touched the ball next (kept) or scored before anyone else struck it, the mean Q the
+kicker's annotation gave its chosen kick, and the approach time: from the kicker first coming
+within 0.35 m of the ball to its strike (time spent lining up).
+"""
+
+from __future__ import annotations
+
+import gzip
+import json
+import math
+import statistics
+import sys
+from collections import defaultdict
+from typing import Any
+
+
+def _load(path: str) -> list[dict[str, Any]]:
+    with gzip.open(path, "rt") as f:
+        return [json.loads(line) for line in f if line.strip()]
+
+
+def study(paths: list[str]) -> dict[str, dict[str, float]]:
+    acc: dict[str, dict[str, list[float]]] = defaultdict(lambda: defaultdict(list))
+    for path in paths:
+        rows = _load(path)
+        head = rows[0]
+        team = {"home": head["home"], "away": head["away"]}
+        strikes = []  # (t, side, number)
+        goals = []  # (t, side)
+        playing = 0.0
+        last_q: dict[tuple[str, int], float] = {}
+        near_since: dict[tuple[str, int], float | None] = defaultdict(lambda: None)
+        ball = (0.0, 0.0)
+        robots: list[list[float]] = []
+        keys = [tuple(k) for k in head["robots"]]
+        for r in rows:
+            typ = r["type"]
+            if typ == "frame":
+                ball = (r["ball"][0], r["ball"][1])
+                robots = r["robots"]
+                if r["phase"] == "playing":
+                    playing += 0.1
+            elif typ == "decisions":
+                for d in r["robots"]:
+                    key = (d["robot"][0], d["robot"][1])
+                    if d.get("role") == "K" and "kick" in d:
+                        last_q[key] = d["kick"][2]
+                    i = keys.index(key)
+                    if robots and d.get("role") == "K":
+                        x, y = robots[i][0], robots[i][1]
+                        if math.hypot(x - ball[0], y - ball[1]) < 0.35:
+                            if near_since[key] is None:
+                                near_since[key] = r["t"]
+                        else:
+                            near_since[key] = None
+                    else:
+                        near_since[key] = None
+            elif typ == "event" and r["kind"] == "kick":
+                key = (r["side"], r["number"])
+                if r.get("detail") == "miss":
+                    acc[team[r["side"]]]["miss"].append(1.0)
+                    continue
+                strikes.append((r["t"], r["side"], r["number"]))
+                if key in last_q:
+                    acc[team[r["side"]]]["q"].append(last_q[key])
+                since = near_since[key]
+                if since is not None:
+                    acc[team[r["side"]]]["approach"].append(r["t"] - since)
+                near_since[key] = None
+            elif typ == "event" and r["kind"] == "goal":
+                goals.append((r["t"], r["side"]))
+        for side in ("home", "away"):
+            acc[team[side]]["minutes"].append(playing / 60.0 / (1 if team["home"] != team["away"] else 2))
+        for k, (t, side, _) in enumerate(strikes):
+            nxt = strikes[k + 1] if k + 1 < len(strikes) else None
+            scored = any(t < gt and (nxt is None or gt <= nxt[0]) and gs == side for gt, gs in goals)
+            conceded = any(t < gt and (nxt is None or gt <= nxt[0]) and gs != side for gt, gs in goals)
+            kept = scored or (not conceded and nxt is not None and nxt[1] == side)
+            acc[team[side]]["kept"].append(1.0 if kept else 0.0)
+            acc[team[side]]["scored"].append(1.0 if scored else 0.0)
+    out: dict[str, dict[str, float]] = {}
+    for name, a in acc.items():
+        n = len(a["kept"])
+        minutes = sum(a["minutes"])
+        out[name] = {
+            "strikes": float(n),
+            "misses": float(len(a["miss"])),
+            "per_min": n / minutes if minutes else math.nan,
+            "kept": statistics.fmean(a["kept"]) if n else math.nan,
+            "scored": statistics.fmean(a["scored"]) if n else math.nan,
+            "q": statistics.fmean(a["q"]) if a["q"] else math.nan,
+            "approach": statistics.median(a["approach"]) if a["approach"] else math.nan,
+        }
+    return out
+
+
+def main(argv: list[str]) -> int:
+    if not argv:
+        print(__doc__.strip(), file=sys.stderr)
+        return 2
+    res = study(argv)
+    print(f"{len(argv)} logs")
+    print("| team | strikes | misses | strikes/min | kept | scored | mean chosen Q | median approach (s) |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+    for name, r in sorted(res.items()):
+        print(
+            f"| {name} | {r['strikes']:.0f} | {r['misses']:.0f} | {r['per_min']:.2f} | {r['kept']:.0%} | "
+            f"{r['scored']:.0%} | {r['q']:+.2f} | {r['approach']:.1f} |"
+        )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
