@@ -6,7 +6,9 @@ Per team over all logs: strikes (kicks that met the ball), misses (kicks started
 ball out of reach), strikes per minute of play, the share of strikes after which the same
 team touched the ball next (kept) or scored before anyone else struck it, the mean Q the
 kicker's annotation gave its chosen kick, and the approach time: from the kicker first coming
-within 0.35 m of the ball to its strike (time spent lining up).
+within 0.35 m of the ball to its strike (time spent lining up), and the shots: strikes whose
+chosen ideal target lies in the attacked goal (the kicker's annotation), with the share of
+them that scored.
 """
 
 from __future__ import annotations
@@ -35,6 +37,10 @@ def study(paths: list[str]) -> dict[str, dict[str, float]]:
         goals = []  # (t, side)
         playing = 0.0
         last_q: dict[tuple[str, int], float] = {}
+        last_target: dict[tuple[str, int], tuple[float, float]] = {}
+        half = 1
+        hl, hg = head["field"]["length"] / 2, head["field"]["goal_width"] / 2
+        shot_at: list[bool] = []
         near_since: dict[tuple[str, int], float | None] = defaultdict(lambda: None)
         ball = (0.0, 0.0)
         robots: list[list[float]] = []
@@ -44,6 +50,7 @@ def study(paths: list[str]) -> dict[str, dict[str, float]]:
             if typ == "frame":
                 ball = (r["ball"][0], r["ball"][1])
                 robots = r["robots"]
+                half = r["half"]
                 if r["phase"] == "playing":
                     playing += 0.1
             elif typ == "decisions":
@@ -51,6 +58,7 @@ def study(paths: list[str]) -> dict[str, dict[str, float]]:
                     key = (d["robot"][0], d["robot"][1])
                     if d.get("role") == "K" and "kick" in d:
                         last_q[key] = d["kick"][2]
+                        last_target[key] = (d["kick"][0], d["kick"][1])
                     i = keys.index(key)
                     if robots and d.get("role") == "K":
                         x, y = robots[i][0], robots[i][1]
@@ -67,6 +75,15 @@ def study(paths: list[str]) -> dict[str, dict[str, float]]:
                     acc[team[r["side"]]]["miss"].append(1.0)
                     continue
                 strikes.append((r["t"], r["side"], r["number"]))
+                # the goal attacked lies at x = sign L / 2
+                sign = 1.0 if (r["side"] == "home") == (half == 1) else -1.0
+                tx, ty = last_target.get(key, (r["x"], r["y"]))
+                bx, by = r["x"], r["y"]
+                aimed = False
+                if sign * tx >= hl and tx != bx:
+                    y_at = by + (sign * hl - bx) / (tx - bx) * (ty - by)
+                    aimed = abs(y_at) <= hg
+                shot_at.append(aimed)
                 if key in last_q:
                     acc[team[r["side"]]]["q"].append(last_q[key])
                 since = near_since[key]
@@ -84,6 +101,8 @@ def study(paths: list[str]) -> dict[str, dict[str, float]]:
             kept = scored or (not conceded and nxt is not None and nxt[1] == side)
             acc[team[side]]["kept"].append(1.0 if kept else 0.0)
             acc[team[side]]["scored"].append(1.0 if scored else 0.0)
+            if shot_at[k]:
+                acc[team[side]]["shot_scored"].append(1.0 if scored else 0.0)
     out: dict[str, dict[str, float]] = {}
     for name, a in acc.items():
         n = len(a["kept"])
@@ -95,6 +114,8 @@ def study(paths: list[str]) -> dict[str, dict[str, float]]:
             "kept": statistics.fmean(a["kept"]) if n else math.nan,
             "scored": statistics.fmean(a["scored"]) if n else math.nan,
             "q": statistics.fmean(a["q"]) if a["q"] else math.nan,
+            "shots": float(len(a["shot_scored"])),
+            "conversion": statistics.fmean(a["shot_scored"]) if a["shot_scored"] else math.nan,
             "approach": statistics.median(a["approach"]) if a["approach"] else math.nan,
         }
     return out
@@ -106,12 +127,16 @@ def main(argv: list[str]) -> int:
         return 2
     res = study(argv)
     print(f"{len(argv)} logs")
-    print("| team | strikes | misses | strikes/min | kept | scored | mean chosen Q | median approach (s) |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+    print(
+        "| team | strikes | misses | strikes/min | kept | scored | shots aimed at goal | shots scored "
+        "| mean chosen Q | median approach (s) |"
+    )
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for name, r in sorted(res.items()):
         print(
             f"| {name} | {r['strikes']:.0f} | {r['misses']:.0f} | {r['per_min']:.2f} | {r['kept']:.0%} | "
-            f"{r['scored']:.0%} | {r['q']:+.2f} | {r['approach']:.1f} |"
+            f"{r['scored']:.0%} | {r['shots']:.0f} | {r['conversion']:.0%} | {r['q']:+.2f} | "
+            f"{r['approach']:.1f} |"
         )
     return 0
 

@@ -332,6 +332,46 @@ def one_kick(
     return t, "field", q, q, None
 
 
+def block_point(f: Field, z: XY, t: XY, blockers: Sequence[XY], radius: float) -> XY | None:
+    """Where a robot of ``blockers`` first stops the ball on its way from z towards t, if any.
+
+    The way ends at t or where it leaves the field; a robot blocks when the foot of its
+    perpendicular lies ahead of the ball on that way and the robot is within ``radius``.
+    """
+    (zx, zy), (tx, ty) = z, t
+    ux, uy = tx - zx, ty - zy
+    length2 = ux * ux + uy * uy
+    if length2 == 0.0:
+        return None
+    end = 1.0
+    if not in_field(f, tx, ty):
+        ex, ey = exit_point(f, z, t)
+        end = math.hypot(ex - zx, ey - zy) / math.sqrt(length2)
+    best: tuple[float, XY] | None = None
+    for bx, by in blockers:
+        s = ((bx - zx) * ux + (by - zy) * uy) / length2
+        if 0.0 < s <= end + 1e-12:
+            px, py = zx + s * ux, zy + s * uy
+            if math.hypot(bx - px, by - py) < radius and (best is None or s < best[0]):
+                best = (s, (px, py))
+    return None if best is None else best[1]
+
+
+def blocked_kick(
+    f: Field, g: Grid, v: Value, z: XY, theta: float, dist: float, own: Sequence[XY], opp: Sequence[XY],
+    radius: float,
+) -> tuple[float, float]:
+    """(Q ours, Q theirs) of one kick when robots of the other team can stop it (docs/model.md)."""
+    t, _, qu, qt, _ = one_kick(f, g, v, z, theta, dist, own, opp)
+    stop = block_point(f, z, t, opp, radius)  # our kick, stopped by an opponent: they play on
+    if stop is not None:
+        qu = interpolate(g, v.opp, *stop)
+    stop = block_point(f, z, t, own, radius)  # their kick, stopped by one of us
+    if stop is not None:
+        qt = interpolate(g, v.own, *stop)
+    return qu, qt
+
+
 def scattered_kicks(
     f: Field,
     g: Grid,
@@ -343,6 +383,7 @@ def scattered_kicks(
     opp: Sequence[XY],
     angle_sd: float,
     distance_sd: float,
+    block_radius: float = 0.0,
 ) -> list[tuple[float, float]]:
     """(Q ours, Q theirs) of every kick averaged over its scatter (docs/model.md).
 
@@ -360,7 +401,7 @@ def scattered_kicks(
             for na, wa in nodes:
                 for nd, wd in nodes:
                     d = max(0.0, dist * (1.0 + distance_sd * nd))
-                    _, _, u, th, _ = one_kick(f, g, v, z, theta + angle_sd * na, d, own, opp)
+                    u, th = blocked_kick(f, g, v, z, theta + angle_sd * na, d, own, opp, block_radius)
                     qu += wa * wd * u
                     qt += wa * wd * th
             out.append((qu, qt))

@@ -105,3 +105,43 @@ def test_evaluate_kicks_keeps_the_ideal_targets_and_outcomes() -> None:
     ev = evaluate_kicks(s.field, p, d.value, s.ball, s.own_xy, s.opp_xy)
     assert np.array_equal(ev.targets, d.kicks.targets)
     assert np.array_equal(ev.outcomes, d.kicks.outcomes)
+
+
+@settings(max_examples=40, deadline=None)
+@given(strat.situations(), sds, st.floats(0.0, 0.6))
+def test_blocked_kicks_equal_the_reference(c: strat.Case, sd: tuple[float, float], radius: float) -> None:
+    s = strat.to_situation(c)
+    s = replace(s, params=replace(s.params, kick_angle_sd=sd[0], kick_distance_sd=sd[1], block_radius=radius))
+    d = decide(s)
+    r = strat.to_reference(c)
+    p = c.params
+    expect = ref.scattered_kicks(
+        strat.ref_field(c.field), r.grid, r.value, c.ball, p.kicks, p.angles,
+        strat.on_field_xy(c.own), strat.on_field_xy(c.opp), *sd, block_radius=radius,
+    )
+    for k, (qu, qt) in enumerate(expect):
+        assert float(d.kicks.q_us[k]) == pytest.approx(qu, abs=EXACT)
+        assert float(d.kicks.q_them[k]) == pytest.approx(qt, abs=EXACT)
+
+
+def test_a_shot_at_the_goalie_is_blocked_and_one_beside_it_is_not() -> None:
+    c = strat.Case(
+        strat.FieldCase(6.0, 4.0, 1.4),
+        strat.ParamsCase(0.5, 0.9, (0.75, 1.5, 2.25, 3.0), 24, 0.0),
+        (1.0, 0.0),
+        (strat.RobotCase(2, 0.8, 0.0),),
+        (strat.RobotCase(1, 2.7, 0.0, goalie=True), strat.RobotCase(2, -1.0, 1.0)),
+    )
+    s = strat.to_situation(c)
+    ideal = decide(s).kicks
+    blocked = decide(replace(s, params=replace(s.params, block_radius=0.25))).kicks
+    ns = ideal.distances.shape[0]
+    straight = 0 * ns + 3  # 3 m along +x: through the goalie
+    beside = 1 * ns + 3  # 15 degrees: passes the goalie 0.45 m to its left, into the goal
+    assert ideal.q_us[straight] == 1.0
+    assert ideal.q_us[beside] == 1.0
+    assert blocked.q_us[straight] < 0.5
+    assert blocked.q_us[beside] == 1.0
+    # the opponents' kicks are blocked by us: theirs straight through our robot at (0.8, 0)
+    back = 12 * ns + 0  # 180 degrees, 0.75 m from (1.0, 0): through (0.8, 0)
+    assert blocked.q_them[back] != ideal.q_them[back]

@@ -84,6 +84,9 @@ class DecisionParams:
     #: by its expected Q over that Gaussian scatter (docs/model.md, "Kicks under scatter").
     kick_angle_sd: float = 0.0
     kick_distance_sd: float = 0.0
+    #: A robot whose centre lies within this (m) of a kick's path stops the ball there, and its
+    #: team plays it next (0, the default: MODEL.md, where paths are never blocked).
+    block_radius: float = 0.0
 
     def __post_init__(self) -> None:
         _finite_positive("cell", self.cell)
@@ -104,6 +107,7 @@ class DecisionParams:
         for key, v, top in (
             ("kick_angle_sd", self.kick_angle_sd, 1.0),
             ("kick_distance_sd", self.kick_distance_sd, 0.5),
+            ("block_radius", self.block_radius, 2.0),
         ):
             if not math.isfinite(v) or not 0.0 <= v <= top:
                 raise InputError(key, f"must be a number in [0, {top:g}], got {v!r}")

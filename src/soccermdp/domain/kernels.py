@@ -337,6 +337,69 @@ def kick_values(
 
 
 @njit(cache=True)
+def block_kicks(
+    bx: float,
+    by: float,
+    targets: np.ndarray,
+    q: np.ndarray,
+    blockers: np.ndarray,
+    radius: float,
+    half_length: float,
+    half_width: float,
+    v: np.ndarray,
+    x0: float,
+    y0: float,
+    dx: float,
+    dy: float,
+) -> int:
+    """Kicks whose path passes a blocker stop there: Q becomes ``v`` at the blocking point.
+
+    The path of kick k is the segment from the ball (bx, by, on the field) towards
+    ``targets[k]``, up to the target or to where it leaves the field (goal line, touch
+    line) if sooner.  A robot of ``blockers`` blocks it when its centre projects onto the
+    path ahead of the ball (0 < t <= t_end) within ``radius`` of it; the first such robot
+    along the path wins, and the ball stops at its projection.
+    ``v`` is the value layer of the team that then plays the ball (the blocker's).  ``q``
+    is changed in place; returns how many kicks were blocked.
+    """
+    r2 = radius * radius
+    blocked = 0
+    for k in range(targets.shape[0]):
+        ux = targets[k, 0] - bx
+        uy = targets[k, 1] - by
+        ll = ux * ux + uy * uy
+        if ll <= 0.0:
+            continue
+        t_end = 1.0
+        if bx + ux > half_length:
+            t_end = min(t_end, (half_length - bx) / ux)
+        elif bx + ux < -half_length:
+            t_end = min(t_end, (-half_length - bx) / ux)
+        if by + uy > half_width:
+            t_end = min(t_end, (half_width - by) / uy)
+        elif by + uy < -half_width:
+            t_end = min(t_end, (-half_width - by) / uy)
+        first = math.inf
+        px = py = 0.0
+        for m in range(blockers.shape[0]):
+            rx = blockers[m, 0] - bx
+            ry = blockers[m, 1] - by
+            t = (rx * ux + ry * uy) / ll
+            if t <= 0.0 or t > t_end or t >= first:
+                continue
+            ex = rx - t * ux
+            ey = ry - t * uy
+            if ex * ex + ey * ey < r2:
+                first = t
+                px = bx + t * ux
+                py = by + t * uy
+        if first < math.inf:
+            q[k] = interp(v, x0, y0, dx, dy, px, py)
+            blocked += 1
+    return blocked
+
+
+@njit(cache=True)
 def _into(
     px: float, py: float, cx: float, cy: float, rho: float, hx: float, hy: float
 ) -> tuple[float, float]:

@@ -138,21 +138,30 @@ def evaluate_kicks(
     """Q of every kick from ``ball`` with every robot where it is now.
 
     With a kick scatter in ``params``, ``q_us``/``q_them`` are each kick's expected Q
-    over the scatter (3 x 3 Gauss-Hermite points); targets and outcomes stay the ideal ones.
+    over the scatter (3 x 3 Gauss-Hermite points); with a block radius, a kick whose path
+    passes a robot of the other team is worth the value where it stops (docs/model.md).
+    Targets and outcomes stay the ideal, unblocked ones.
     """
     z = clamp_ball(field, ball)
     angles, dists = kick_set(params)
     g = value.grid
     hl, hw, hg = field.half_length, field.half_width, 0.5 * field.goal_width
     v0, v1 = value.own, value.opp
-    targets, q_us, q_them, outcomes = kernels.kick_values(
-        z.x, z.y, dists, angles, hl, hw, hg, v0, v1, g.xs[0], g.ys[0], g.dx, g.dy, own_xy, opp_xy,
-    )
+
+    def values(d: np.ndarray, a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        t, qu, qt, o = kernels.kick_values(
+            z.x, z.y, d, a, hl, hw, hg, v0, v1, g.xs[0], g.ys[0], g.dx, g.dy, own_xy, opp_xy,
+        )
+        if params.block_radius > 0.0:  # our kick stopped by an opponent: they play it (layer 1)
+            r = params.block_radius
+            kernels.block_kicks(z.x, z.y, t, qu, opp_xy, r, hl, hw, v1, g.xs[0], g.ys[0], g.dx, g.dy)
+            kernels.block_kicks(z.x, z.y, t, qt, own_xy, r, hl, hw, v0, g.xs[0], g.ys[0], g.dx, g.dy)
+        return t, qu, qt, o
+
+    targets, q_us, q_them, outcomes = values(dists, angles)
     if params.scatter:
         sa, sd = scatter_set(params)
-        _, pu, pt, _ = kernels.kick_values(
-            z.x, z.y, sd, sa, hl, hw, hg, v0, v1, g.xs[0], g.ys[0], g.dx, g.dy, own_xy, opp_xy,
-        )
+        _, pu, pt, _ = values(sd, sa)
         q_us = _expected(pu, angles.shape[0], dists.shape[0])
         q_them = _expected(pt, angles.shape[0], dists.shape[0])
     best, worst = kernels.extreme_kicks(q_us, q_them, dists.shape[0], dists)

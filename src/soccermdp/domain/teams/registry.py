@@ -85,7 +85,7 @@ _TEAMS: tuple[TeamSpec, ...] = (
 )
 
 #: Decision parameters a sweep variant ``mdp@gamma=0.8,cell=0.25`` may set.
-SWEEP_KEYS = ("gamma", "cell", "min_reach", "kick_angle_sd", "kick_distance_sd")
+SWEEP_KEYS = ("gamma", "cell", "min_reach", "kick_angle_sd", "kick_distance_sd", "block_radius")
 
 
 def _sweep(name: str) -> TeamSpec:
