@@ -282,3 +282,9 @@ def situations(
 
 def with_params(c: Case, **changes: Any) -> Case:
     return replace(c, params=replace(c.params, **changes))
+
+
+#: Any float64: NaN, infinities, subnormals and -0.0 included (for bit-exact kernel checks).
+any_float = st.floats(allow_nan=True, allow_infinity=True, allow_subnormal=True)
+#: A finite float of the size the simulator meets (m, m/s, rad), exact zeros often.
+small_float = st.one_of(st.just(0.0), st.floats(-3.0, 3.0))

@@ -17,8 +17,10 @@ OWN = [(1, Pose(-2.7, 0.0, 0.0)), (2, Pose(-0.4, 0.3, 0.2)), (3, Pose(-1.2, -1.0
 OPP = [(1, Pose(2.7, 0.0, 3.1)), (2, Pose(0.9, -0.2, 3.0)), (3, Pose(1.5, 1.1, -3.0))]
 
 
-def test_lists_the_five_teams_then_the_ablations() -> None:
-    assert [t.name for t in list_teams()] == [*NAMES, "mdp-formation", "mdp-noopp", "mdp-chaserkick"]
+def test_lists_the_five_teams_then_the_improvements_then_the_ablations() -> None:
+    assert [t.name for t in list_teams()] == [
+        *NAMES, "mdp-robust", "mdp-blocking", "mdp-formation", "mdp-noopp", "mdp-chaserkick"
+    ]
     for t in list_teams():
         assert get_team(t.name) is t
         assert t.description

@@ -131,6 +131,17 @@ def test_mdp_robust_decides_with_the_registered_scatter() -> None:
     assert ann.chosen_kick.q == float(d.kicks.q_us[d.kicks.best])
     # the scattered Q is what it decides on: it differs from the ideal one
     ideal = get_team("mdp").make(2, PRESET, np.random.default_rng(0))
+    assert isinstance(ideal, MdpBrain)
     ideal.think(_view(OWN, 2, BALL))
     assert ideal.last_decision is not None
     assert not np.array_equal(d.kicks.q_us, ideal.last_decision.kicks.q_us)
+
+
+def test_mdp_blocking_decides_with_scatter_and_blocking() -> None:
+    from soccermdp.domain.teams.registry import BLOCK_RADIUS, ROBUST_KICK_ANGLE_SD
+
+    brain = get_team("mdp-blocking").make(2, PRESET, np.random.default_rng(0))
+    assert isinstance(brain, MdpBrain)
+    assert brain.preset.decision.block_radius == BLOCK_RADIUS > 0.0
+    assert brain.preset.decision.kick_angle_sd == ROBUST_KICK_ANGLE_SD
+    assert brain.preset.field == PRESET.field

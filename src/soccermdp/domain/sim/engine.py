@@ -2,10 +2,12 @@
 
 Purity and speed.  :class:`SimState` is frozen and fully describes the
 match, and ``step`` never touches its input.  Building a pymunk space costs
-more than a hundred physics steps, so the engine keeps a private space
-*keyed to the state it produced last*: stepping exactly that state object
-continues the cached space; stepping any other state (an older one, one from
-a scenario, one from another engine) rebuilds a fresh space from the state.
+more than a hundred physics steps, so the engine keeps a private space, and
+the mutable working copy of the state the tick loop runs on, *keyed to the
+state it produced last*: stepping exactly that state object continues the
+cached space and copy (every value in them equals the state's); stepping any
+other state (an older one, one from a scenario, one from another engine)
+rebuilds a fresh space and copy from the state.
 The only thing a rebuilt space lacks is Chipmunk's contact warm-starting
 cache (accumulated impulses of contacts that persist from the previous
 step), so re-stepping an old state while robots are pushing each other can
@@ -17,30 +19,44 @@ with one call sequence always gives bit-identical results.
 with the same held commands, without materialising the intermediate states
 (bit-identical to the loop of ``step``; events of all ticks are collected in
 the returned state).  The match runner uses it between decisions.
+
+The per-tick arithmetic (walking noise, ball friction, the walking
+controller; READY's end conditions) is compiled
+(:mod:`~soccermdp.domain.sim.tick_kernel`, bit-identical to the Python
+formulas it replaced); kicks, the referee's decisions and events stay here.
 """
 
 from __future__ import annotations
 
-import array
 import math
+import operator
 from collections.abc import Mapping
 from dataclasses import dataclass, fields
+from operator import attrgetter
 
 import numpy as np
 
 from soccermdp.domain.frame import Pose, mirror_pose
 from soccermdp.domain.sim import referee as rules
+from soccermdp.domain.sim.fastnew import maker
 from soccermdp.domain.sim.noise import ActuationNoise
 from soccermdp.domain.sim.physics import PhysicsWorld
 from soccermdp.domain.sim.rolling import kick_speed
 from soccermdp.domain.sim.spec import SimSpec
 from soccermdp.domain.sim.state import BallState, Event, GameState, RobotState, SimState
+from soccermdp.domain.sim.tick_kernel import NCOLS, SKIP, TH, TW, TX, VX, W, control_tick, ready_status
+from soccermdp.domain.sim.tick_kernel import NOISE_PER_ROBOT as _NOISE_PER_ROBOT
 from soccermdp.domain.sim.types import GamePhase, KickCommand, RobotCommand, RobotKey, Side
 
-_TWO_PI = 2.0 * math.pi
 _EPS = 1e-9
-#: Standard normals drawn per robot per tick under actuation noise: 3 walking, 2 for a kick.
-_NOISE_PER_ROBOT = 5
+_GAME_FIELDS = tuple(f.name for f in fields(GameState))
+_game_fields = attrgetter(*_GAME_FIELDS)  # a GameState's (or a _Game's) fields as a tuple
+# the state constructors, all fields positional (see fastnew: the same objects, built faster)
+_game_state = maker(GameState)
+_robot_state = maker(RobotState)
+_ball_state = maker(BallState)
+_sim_state = maker(SimState)
+_NO_NOISE = np.zeros(0)
 
 
 def clip_walk(spec: SimSpec, cmd: RobotCommand) -> tuple[float, float, float]:
@@ -83,57 +99,50 @@ class _Game:
     settled_since: float
 
     def freeze(self) -> GameState:
-        return GameState(**{f.name: getattr(self, f.name) for f in fields(GameState)})
+        return _game_state(*_game_fields(self))
+
+
+if tuple(f.name for f in fields(_Game)) != _GAME_FIELDS:  # pragma: no cover
+    raise ImportError("_Game and GameState must have the same fields in the same order")
 
 
 class _Work:
-    """The mutable copy of a state the tick loop works on (private to one ``advance``)."""
+    """The mutable copy of a state the tick loop works on (private to the engine).
 
-    __slots__ = (
-        "ball",
-        "events",
-        "g",
-        "kick",
-        "kick_ticks",
-        "sw",
-        "sx",
-        "sy",
-        "target",
-        "th",
-        "tick",
-        "time",
-        "vx",
-        "vy",
-        "w",
-        "wvx",
-        "wvy",
-        "x",
-        "y",
-    )
+    Positions and world velocities of ball and robots are not copied: they are
+    the physics world's ``out`` array (``[x, y, vx, vy]`` per body, the ball
+    first).  ``rob`` holds the rest of each robot's continuous state (columns:
+    :mod:`~soccermdp.domain.sim.tick_kernel`).  Like the physics world, a work
+    copy is kept for the state it produced last, and stepping that state
+    continues it (every value in it equals the state's).
+    """
 
-    def __init__(self, state: SimState, spec: SimSpec) -> None:
+    __slots__ = ("events", "g", "keys", "kick", "kick_ticks", "kicky", "out", "rob", "tick", "time")
+
+    def __init__(self, state: SimState, spec: SimSpec, out: np.ndarray) -> None:
         self.tick = state.tick
         self.time = state.time
         g = state.game
-        self.g = _Game(**{f.name: getattr(g, f.name) for f in fields(GameState)})
-        b = state.ball
-        self.ball = [b.x, b.y, b.vx, b.vy]
+        self.g = _Game(*_game_fields(g))
+        self.out = out
         rs = state.robots
-        self.x = [r.x for r in rs]
-        self.y = [r.y for r in rs]
-        self.th = [r.theta for r in rs]
-        self.vx = [r.vx for r in rs]
-        self.vy = [r.vy for r in rs]
-        self.w = [r.omega for r in rs]
+        self.keys = [r.key for r in rs]
+        #: One row per robot: theta, vx, vy, omega, slip_x, slip_y, slip_w, target (3), kicking.
+        rows = [(r.theta, r.vx, r.vy, r.omega, r.slip_x, r.slip_y, r.slip_w, 0.0, 0.0, 0.0, 0.0) for r in rs]
+        self.rob = np.array(rows, dtype=np.float64).reshape(len(rs), NCOLS)
         self.kick_ticks = [round(r.kick_left * spec.physics_hz) for r in rs]
         self.kick: list[KickCommand | None] = [r.kick for r in rs]
-        self.sx = [r.slip_x for r in rs]
-        self.sy = [r.slip_y for r in rs]
-        self.sw = [r.slip_w for r in rs]
-        self.wvx = [r.wvx for r in rs]
-        self.wvy = [r.wvy for r in rs]
-        self.target: list[tuple[float, float, float]] = []
+        #: Some robot is kicking or commanded to kick: the tick runs the kick logic.
+        self.kicky = False
         self.events: list[Event] = []
+
+    def ball(self) -> tuple[float, float]:
+        """The ball's position (Python floats)."""
+        return self.out.item(0), self.out.item(1)
+
+    def xy(self, i: int) -> tuple[float, float]:
+        """Robot ``i``'s position (Python floats)."""
+        return self.out.item(4 + 4 * i), self.out.item(5 + 4 * i)
 
 
 class Engine:
@@ -144,17 +153,38 @@ class Engine:
         self.actuation = actuation if actuation is not None else ActuationNoise()
         self._world: PhysicsWorld | None = None
         self._last: SimState | None = None
+        self._wk: _Work | None = None  # the work copy of _last
+        self._held: list[RobotCommand] = []  # the commands of _targets and _kick_cmd
+        self._targets = np.zeros((0, 3))
+        self._kick_cmd = False
         self._kick_ticks = max(1, round(spec.body.kick_duration * spec.physics_hz))
         self._strike_at = self._kick_ticks - max(1, round(spec.kick_strike * self._kick_ticks))
         self._speeds: dict[float, float] = {}
         self._kickoff_cache: dict[tuple[int, Side, RobotKey], Pose] = {}
-        self._arrive_cache: dict[tuple[int, Side, tuple[RobotKey, ...]], list[Pose]] = {}
+        self._ready_cache: dict[tuple[int, Side], tuple[list[RobotKey], np.ndarray, np.ndarray]] = {}
         self._dt = spec.dt
         self._dec = spec.ball.deceleration * spec.dt
         self._acc = spec.body.max_accel * spec.dt
         self._tacc = spec.body.max_turn_accel * spec.dt
         self._ou_a = math.exp(-spec.dt / self.actuation.walk_correlation)
         self._ou_c = math.sqrt(1.0 - self._ou_a**2)
+        act = self.actuation
+        #: control_tick's constants (see its docstring).
+        cw, ct = self._ou_c * act.walk, self._ou_c * act.turn
+        self._k = np.array([self._ou_a, cw, ct, self._dec, self._acc, self._tacc, self._dt])
+        # per-tick referee constants (the same floats the rules compute)
+        f, r = spec.field, spec.ball.radius
+        self._in_x = f.half_length + r
+        self._in_y = f.half_width + r
+        rs = spec.referee
+        #: ready_status's constants (see its docstring; inside: FieldSpec.contains with margin -radius).
+        inside = (f.half_length + -spec.body.radius, f.half_width + -spec.body.radius)
+        still = (rs.still_speed, rs.still_turn)
+        field = (f.half_length, f.half_width, rs.centre_circle_radius)
+        self._ready_k = np.array([rs.arrive_tolerance, *still, *inside, *field])
+        self._stuck_r2 = rs.stuck_radius**2
+        self._stuck_t = rs.stuck_time - _EPS
+        self._free_t = rs.kickoff_free_time - _EPS
 
     # ------------------------------------------------------------------ API
     def step(
@@ -173,23 +203,37 @@ class Engine:
         """``step`` applied ``ticks`` times with the same commands (see the module docstring)."""
         if ticks < 1:
             raise ValueError("ticks must be >= 1")
+        reuse = self._wk is not None and state is self._last
         world = self._world_for(state)
-        wk = _Work(state, self.spec)
-        cmds = [commands.get(r.key, r.command) if commands is not None else r.command for r in state.robots]
-        wk.target = [clip_walk(self.spec, c) for c in cmds]
-        keys = [r.key for r in state.robots]
+        self._last = None  # until this call returns: an exception leaves nothing to continue
+        wk = self._wk if reuse and self._wk is not None else _Work(state, self.spec, world.out)
+        self._wk = None
+        wk.events = []
+        robots = state.robots
+        keys = wk.keys
+        if commands is None:
+            cmds = [r.command for r in robots]
+        elif type(commands) is dict and len(commands) == len(keys) and all(map(operator.is_, commands, keys)):
+            cmds = list(commands.values())  # what the lookups below give, without hashing the keys
+        else:
+            cmds = [commands.get(r.key, r.command) for r in robots]
+        if not (len(cmds) == len(self._held) and all(map(operator.is_, cmds, self._held))):
+            # the clipped walking targets, recomputed only when a command object changes
+            self._held = cmds
+            self._targets = np.array([clip_walk(self.spec, c) for c in cmds], dtype=np.float64)
+            self._kick_cmd = any(c.kick is not None for c in cmds)
+        rob = wk.rob
+        rob[:, TX : TW + 1] = self._targets.reshape(len(cmds), 3)
+        rob[:, SKIP] = 0.0
         n = len(keys)
         if state.game.phase is not GamePhase.FINISHED:
             # Noise for all ticks in one draw: the stream is sequential, so this equals
             # ``ticks`` draws of _NOISE_PER_ROBOT * n values (step and advance agree).
             noisy = self.actuation.noisy
-            z = rng.standard_normal(ticks * _NOISE_PER_ROBOT * n).tolist() if noisy else None
-            for t in range(ticks):
-                self._tick(wk, world, keys, cmds, z, t * _NOISE_PER_ROBOT * n)
-                if wk.g.phase is GamePhase.FINISHED:
-                    break
-        out = self._materialise(wk, state, keys, cmds)
-        self._last = out
+            z = rng.standard_normal(ticks * _NOISE_PER_ROBOT * n) if noisy else None
+            self._ticks(wk, world, cmds, z, ticks)
+        out = self._materialise(wk, keys, cmds)
+        self._last, self._wk = out, wk
         return out
 
     def kick_speed(self, distance: float) -> float:
@@ -211,170 +255,140 @@ class Engine:
         self._world = world
         return world
 
-    def _materialise(
-        self, wk: _Work, prev: SimState, keys: list[RobotKey], cmds: list[RobotCommand]
-    ) -> SimState:
+    def _materialise(self, wk: _Work, keys: list[RobotKey], cmds: list[RobotCommand]) -> SimState:
         dt = self.spec.dt
+        n = len(keys)
+        b = wk.out[:4].tolist()  # ball; robots: [x, y, wvx, wvy] each
+        p = wk.out[4 : 4 + 4 * n].tolist()
+        rob = wk.rob.tolist()
         robots = tuple(
-            RobotState(
+            _robot_state(
                 keys[i],
-                wk.x[i],
-                wk.y[i],
-                wk.th[i],
-                wk.vx[i],
-                wk.vy[i],
-                wk.w[i],
+                p[4 * i],
+                p[4 * i + 1],
+                th,
+                vx,
+                vy,
+                w,
                 wk.kick_ticks[i] * dt,
                 wk.kick[i],
-                wk.sx[i],
-                wk.sy[i],
-                wk.sw[i],
+                sx,
+                sy,
+                sw,
                 cmds[i],
-                wk.wvx[i],
-                wk.wvy[i],
+                p[4 * i + 2],
+                p[4 * i + 3],
             )
-            for i in range(len(keys))
+            for i, (th, vx, vy, w, sx, sy, sw, *_) in enumerate(rob)
         )
-        b = wk.ball
-        return SimState(
-            wk.tick, wk.time, wk.g.freeze(), BallState(b[0], b[1], b[2], b[3]), robots, tuple(wk.events)
-        )
+        return _sim_state(wk.tick, wk.time, wk.g.freeze(), _ball_state(*b), robots, tuple(wk.events))
 
     def _attacks_positive(self, g: _Game, side: Side) -> bool:
         return (side is Side.HOME) == (g.half == 1)
 
-    def _tick(
+    def _ticks(
+        self, wk: _Work, world: PhysicsWorld, cmds: list[RobotCommand], z: np.ndarray | None, ticks: int
+    ) -> None:
+        """The tick loop of ``advance`` (stops early when the match finishes)."""
+        keys = wk.keys
+        g, rob, out, vel = wk.g, wk.rob, wk.out, world.vel
+        dt, k = self._dt, self._k
+        stride = _NOISE_PER_ROBOT * len(keys)
+        zz = _NO_NOISE if z is None else z
+        walk_noise = z is not None and self.actuation.walking_noisy
+        kick_cmd = self._kick_cmd
+        wk.kicky = kick_cmd or any(wk.kick_ticks)
+        physics_tick, touches, referee = world.tick, world.touches, self._referee_playing
+        for t in range(ticks):
+            z0 = t * stride
+            phase = g.phase
+            wk.tick += 1
+            wk.time = wk.tick * dt
+            playing = phase is GamePhase.PLAYING
+            hit = None
+            kicked = wk.kicky
+            if kicked:  # kicks in progress and kick starts mark their robots in rob[:, SKIP]
+                hit = self._kicks(wk, keys, cmds, z, z0, playing)
+                wk.kicky = kick_cmd or any(wk.kick_ticks)
+            # walking noise, ball friction and the walking controller (compiled; see tick_kernel)
+            control_tick(rob, out, vel, zz, z0, walk_noise, playing or phase is GamePhase.READY, k)
+            if kicked and not wk.kicky:
+                rob[:, SKIP] = 0.0  # nobody kicks next tick
+            if hit is not None:
+                vel[0], vel[1] = hit
+            physics_tick()
+            if touches:
+                i = touches[-1]
+                g.last_touch = keys[i].side
+                g.last_touch_number = keys[i].number
+                if playing:
+                    g.kickoff_pending = False
+            if playing:
+                referee(wk, world, keys)
+                if g.phase is GamePhase.FINISHED:
+                    break
+            else:
+                self._referee_pause(wk, world, keys, phase)
+
+    def _referee_pause(self, wk: _Work, world: PhysicsWorld, keys: list[RobotKey], phase: GamePhase) -> None:
+        """The referee outside PLAYING: READY ends with SET, SET with PLAYING, INITIAL with READY."""
+        g, rs = wk.g, self.spec.referee
+        if phase is GamePhase.READY:
+            if wk.time - g.phase_start >= rs.ready_duration - _EPS or self._ready_over(wk, keys):
+                self._enter_set(wk, world, keys)
+        elif phase is GamePhase.SET:
+            if wk.time - g.phase_start >= rs.set_duration - _EPS:
+                self._phase(wk, GamePhase.PLAYING)
+        elif phase is GamePhase.INITIAL and wk.time - g.phase_start >= rs.initial_duration - _EPS:
+            self._enter_ready(wk, world)
+
+    # ------------------------------------------------------------- kicking
+    def _kicks(
         self,
         wk: _Work,
-        world: PhysicsWorld,
         keys: list[RobotKey],
         cmds: list[RobotCommand],
-        z: list[float] | None,
+        z: np.ndarray | None,
         z0: int,
-    ) -> None:
-        spec, act = self.spec, self.actuation
-        dt = self._dt
-        g = wk.g
-        phase = g.phase
-        wk.tick += 1
-        wk.time = wk.tick * dt
-        n = len(keys)
-        moving = phase is GamePhase.READY or phase is GamePhase.PLAYING
-        playing = phase is GamePhase.PLAYING
-        ball = wk.ball
-        # walking noise: a Gauss-Markov process per robot and axis
-        if z is not None and act.walking_noisy:
-            a = self._ou_a
-            cw, ct = self._ou_c * act.walk, self._ou_c * act.turn
-            for i in range(n):
-                k = z0 + _NOISE_PER_ROBOT * i
-                wk.sx[i] = a * wk.sx[i] + cw * z[k]
-                wk.sy[i] = a * wk.sy[i] + cw * z[k + 1]
-                wk.sw[i] = a * wk.sw[i] + ct * z[k + 2]
-        # rolling friction on the ball
-        bvx, bvy = ball[2], ball[3]
-        if bvx != 0.0 or bvy != 0.0:
-            sp = math.hypot(bvx, bvy)
-            dec = self._dec
-            if sp <= dec:
-                bvx = bvy = 0.0
-            else:
-                f = 1.0 - dec / sp
-                bvx, bvy = bvx * f, bvy * f
-        # velocities for the physics: ball, robots (unchanged: what pymunk made of them), controls
-        vel = [0.0] * (4 * n + 2)
-        vel[2 : 2 + 2 * n : 2] = wk.wvx
-        vel[3 : 3 + 2 * n : 2] = wk.wvy
-        ci = 2 * n + 2  # control bodies' entries
-        acc, tacc = self._acc, self._tacc
-        ths, kts, kicks, tgts = wk.th, wk.kick_ticks, wk.kick, wk.target
-        vxs, vys, ws, sxs, sys_, sws = wk.vx, wk.vy, wk.w, wk.sx, wk.sy, wk.sw
-        cos, sin, hypot = math.cos, math.sin, math.hypot
-        for i in range(n):
-            th = ths[i]
-            kt = kts[i]
+        playing: bool,
+    ) -> tuple[float, float] | None:
+        """Kicks in progress (strike, end) and kick starts, in robot order; the ball's new velocity.
+
+        Sets ``rob[i, SKIP]`` for every robot: 1.0 if it kicks this tick (it
+        stands), else 0.0 (it walks).
+        """
+        kts, kicks, rob = wk.kick_ticks, wk.kick, wk.rob
+        hit = None
+        for i, kt in enumerate(kts):
             if kt > 0:
+                rob[i, SKIP] = 1.0
                 kt -= 1
                 kts[i] = kt
                 kick = kicks[i]
                 if kick is not None and kt <= self._strike_at:
                     kicks[i] = None
-                    hit = self._strike(wk, i, keys[i], kick, z, z0 + _NOISE_PER_ROBOT * i + 3)
-                    if hit is not None:
-                        bvx, bvy = hit
+                    h = self._strike(wk, i, keys[i], kick, z, z0 + _NOISE_PER_ROBOT * i + 3)
+                    if h is not None:
+                        hit = h
                 if kt == 0:
                     kicks[i] = None
-                continue  # a kicking robot stands
+                continue
             cmd = cmds[i]
             if playing and cmd.kick is not None and self._ball_in_zone(wk, i, 0.0):
                 kts[i] = self._kick_ticks
                 kicks[i] = cmd.kick
-                vxs[i] = vys[i] = ws[i] = 0.0
+                rob[i, VX : W + 1] = 0.0
+                rob[i, SKIP] = 1.0
                 continue
-            if moving:
-                tx, ty, tw = tgts[i]
-            else:
-                tx = ty = tw = 0.0
-            vx, vy, w = vxs[i], vys[i], ws[i]
-            dx, dy = tx - vx, ty - vy
-            if dx != 0.0 or dy != 0.0:
-                dn = hypot(dx, dy)
-                if dn > acc:
-                    dx, dy = dx * acc / dn, dy * acc / dn
-                vx, vy = vx + dx, vy + dy
-                vxs[i], vys[i] = vx, vy
-            dw = tw - w
-            if dw != 0.0:
-                w += tacc if dw > tacc else (-tacc if dw < -tacc else dw)
-                ws[i] = w
-            if vx == 0.0 and vy == 0.0 and w == 0.0:
-                continue
-            ex = vx * (1.0 + sxs[i])
-            ey = vy * (1.0 + sys_[i])
-            ew = w + sws[i]
-            c, s = cos(th), sin(th)
-            vel[ci + 2 * i] = c * ex - s * ey
-            vel[ci + 2 * i + 1] = s * ex + c * ey
-            th += ew * dt
-            if th >= math.pi:
-                th -= _TWO_PI
-            elif th < -math.pi:
-                th += _TWO_PI
-            ths[i] = th
-        vel[0], vel[1] = bvx, bvy
-        out = world.tick(array.array("d", vel))
-        ball[0], ball[1], ball[2], ball[3] = out[0], out[1], out[2], out[3]
-        end = 4 + 4 * n
-        wk.x = out[4:end:4]
-        wk.y = out[5:end:4]
-        wk.wvx = out[6:end:4]
-        wk.wvy = out[7:end:4]
-        if world.touches:
-            i = world.touches[-1]
-            g.last_touch = keys[i].side
-            g.last_touch_number = keys[i].number
-            if playing:
-                g.kickoff_pending = False
-        if playing:
-            self._referee_playing(wk, world, keys)
-        elif phase is GamePhase.READY:
-            if (
-                wk.time - g.phase_start >= spec.referee.ready_duration - _EPS
-                or self._all_arrived(wk, keys)
-                or self._all_settled(wk, keys)
-            ):
-                self._enter_set(wk, world, keys)
-        elif phase is GamePhase.SET:
-            if wk.time - g.phase_start >= spec.referee.set_duration - _EPS:
-                self._phase(wk, GamePhase.PLAYING)
-        elif phase is GamePhase.INITIAL and wk.time - g.phase_start >= spec.referee.initial_duration - _EPS:
-            self._enter_ready(wk, world)
+            rob[i, SKIP] = 0.0
+        return hit
 
-    # ------------------------------------------------------------- kicking
     def _ball_in_zone(self, wk: _Work, i: int, margin: float) -> bool:
         b = self.spec.body
-        th = wk.th[i]
-        dx, dy = wk.ball[0] - wk.x[i], wk.ball[1] - wk.y[i]
+        th = wk.rob.item(i, TH)
+        bx, by = wk.ball()
+        x, y = wk.xy(i)
+        dx, dy = bx - x, by - y
         c, s = math.cos(th), math.sin(th)
         bx, by = c * dx + s * dy, -s * dx + c * dy
         return (
@@ -382,26 +396,25 @@ class Engine:
         )
 
     def _strike(
-        self, wk: _Work, i: int, key: RobotKey, kick: KickCommand, z: list[float] | None, k: int
+        self, wk: _Work, i: int, key: RobotKey, kick: KickCommand, z: np.ndarray | None, k: int
     ) -> tuple[float, float] | None:
+        bx, by = wk.ball()
         if not self._ball_in_zone(wk, i, self.spec.kick_reach_margin):
-            wk.events.append(Event(wk.time, "kick", key.side, key.number, wk.ball[0], wk.ball[1], "miss"))
+            wk.events.append(Event(wk.time, "kick", key.side, key.number, bx, by, "miss"))
             return None
         d = kick.distance
         d = min(d, self.spec.max_kick) if math.isfinite(d) and d > 0.0 else 0.0
-        angle = wk.th[i]
+        angle = wk.rob.item(i, TH)
         act = self.actuation
         if z is not None:
-            angle += act.kick_angle * z[k]
-            d = max(0.0, d * (1.0 + act.kick_strength * z[k + 1]))
+            angle += act.kick_angle * z.item(k)
+            d = max(0.0, d * (1.0 + act.kick_strength * z.item(k + 1)))
         v = self.kick_speed(d)
         g = wk.g
         g.last_touch = key.side
         g.last_touch_number = key.number
         g.kickoff_pending = False
-        wk.events.append(
-            Event(wk.time, "kick", key.side, key.number, wk.ball[0], wk.ball[1], f"{kick.distance:g}")
-        )
+        wk.events.append(Event(wk.time, "kick", key.side, key.number, bx, by, f"{kick.distance:g}"))
         return v * math.cos(angle), v * math.sin(angle)
 
     # ------------------------------------------------------------- referee
@@ -411,7 +424,6 @@ class Engine:
         wk.events.append(Event(wk.time, "phase", detail=phase.value))
 
     def _place_ball(self, wk: _Work, world: PhysicsWorld, x: float, y: float) -> None:
-        wk.ball[0], wk.ball[1], wk.ball[2], wk.ball[3] = x, y, 0.0, 0.0
         world.place(0, x, y)
         g = wk.g
         g.stuck_x, g.stuck_y, g.stuck_since = x, y, g.clock
@@ -435,35 +447,28 @@ class Engine:
             self._kickoff_cache[ck] = p
         return p
 
-    def _all_arrived(self, wk: _Work, keys: list[RobotKey]) -> bool:
-        g = wk.g
-        tol = self.spec.referee.arrive_tolerance
-        ck = (g.half, g.kickoff, tuple(keys))
-        poses = self._arrive_cache.get(ck)
-        if poses is None:
-            poses = [self.kickoff_world_pose(g.half, g.kickoff, key) for key in keys]
-            self._arrive_cache[ck] = poses
-        xs, ys = wk.x, wk.y
-        return all(math.hypot(xs[i] - p.x, ys[i] - p.y) <= tol for i, p in enumerate(poses))
+    def _ready_over(self, wk: _Work, keys: list[RobotKey]) -> bool:
+        """READY ends early: all robots at their kick-off poses, or all standing legally for a while.
 
-    def _all_settled(self, wk: _Work, keys: list[RobotKey]) -> bool:
-        """Every robot has stood still in a legal pose inside the field for ``ready_settle`` s."""
+        The second clock restarts whenever some robot moves or stands illegally
+        (``GameState.settled_since``).
+        """
         g, rs = wk.g, self.spec.referee
-        settled = True
-        f = self.spec.field
-        margin = -self.spec.body.radius
-        for i, key in enumerate(keys):
-            if abs(wk.vx[i]) + abs(wk.vy[i]) > rs.still_speed or abs(wk.w[i]) > rs.still_turn:
-                settled = False
-                break
-            if not f.contains(wk.x[i], wk.y[i], margin):
-                settled = False
-                break
-            own = to_world_pose(Pose(wk.x[i], wk.y[i], wk.th[i]), self._attacks_positive(g, key.side))
-            if not rules.legal_kickoff_pose(self.spec, own, key.side is g.kickoff):
-                settled = False
-                break
-        if not settled:
+        ck = (g.half, g.kickoff)
+        hit = self._ready_cache.get(ck)
+        if hit is not None and len(hit[0]) == len(keys) and all(map(operator.is_, hit[0], keys)):
+            place, own = hit[1], hit[2]
+        else:  # (keyed by the key objects' identity: hashing them every tick of READY costs)
+            poses = [self.kickoff_world_pose(g.half, g.kickoff, key) for key in keys]
+            place = np.array([(p.x, p.y) for p in poses], dtype=np.float64).reshape(len(keys), 2)
+            sides = [(self._attacks_positive(g, k.side), k.side is g.kickoff) for k in keys]
+            own = np.array([(1.0 if pos else -1.0, float(kicks)) for pos, kicks in sides], dtype=np.float64)
+            own = own.reshape(len(keys), 2)
+            self._ready_cache[ck] = (list(keys), place, own)
+        arrived, legal = ready_status(wk.rob, wk.out, place, own, self._ready_k)
+        if arrived:
+            return True
+        if not legal:
             g.settled_since = wk.time
             return False
         return wk.time - g.settled_since >= rs.ready_settle - _EPS
@@ -474,7 +479,8 @@ class Engine:
         self._place_ball(wk, world, 0.0, 0.0)
         for i, key in enumerate(keys):
             attacks_pos = self._attacks_positive(g, key.side)
-            own = to_world_pose(Pose(wk.x[i], wk.y[i], wk.th[i]), attacks_pos)  # mirror is its own inverse
+            x, y = wk.xy(i)
+            own = to_world_pose(Pose(x, y, wk.rob.item(i, TH)), attacks_pos)  # mirror is its own inverse
             kicking = key.side is g.kickoff
             if not rules.legal_kickoff_pose(self.spec, own, kicking):
                 p = self.kickoff_world_pose(g.half, g.kickoff, key)
@@ -482,21 +488,25 @@ class Engine:
                 wk.events.append(Event(wk.time, "placed", key.side, key.number, p.x, p.y))
 
     def _place_robot(self, wk: _Work, world: PhysicsWorld, i: int, p: Pose) -> None:
-        wk.x[i], wk.y[i], wk.th[i] = p.x, p.y, p.theta
-        wk.vx[i] = wk.vy[i] = wk.w[i] = 0.0
-        wk.wvx[i] = wk.wvy[i] = 0.0
+        wk.rob[i, TH] = p.theta
+        wk.rob[i, VX : W + 1] = 0.0
         wk.kick_ticks[i] = 0
         wk.kick[i] = None
-        world.place(i + 1, p.x, p.y)
+        world.place(i + 1, p.x, p.y)  # position, and a world velocity of zero
 
     def _referee_playing(self, wk: _Work, world: PhysicsWorld, keys: list[RobotKey]) -> None:
-        spec, g, ball = self.spec, wk.g, wk.ball
-        dt = spec.dt
-        g.clock += dt
-        rs = spec.referee
-        if g.kickoff_pending and wk.time - g.phase_start >= rs.kickoff_free_time - _EPS:
+        spec, g = self.spec, wk.g
+        g.clock += self._dt
+        if g.kickoff_pending and wk.time - g.phase_start >= self._free_t:
             g.kickoff_pending = False
-        bx, by = ball[0], ball[1]
+        bx, by = wk.ball()
+        in_x = self._in_x
+        if -in_x <= bx <= in_x and abs(by) <= self._in_y:
+            # in play (rules.ball_zone's test, its bounds computed once): the common tick
+            self._stuck_rule(wk, world, keys, bx, by)
+            if not g.clock < g.half_duration - _EPS:
+                self._half_over(wk, world, keys)
+            return
         zone = rules.ball_zone(spec, bx, by)
         if zone == rules.GOAL_POSITIVE or zone == rules.GOAL_NEGATIVE:
             home_pos = g.half == 1
@@ -522,13 +532,19 @@ class Engine:
             self._place_ball(wk, world, px, py)
             side = lt.other if lt is not None else None
             wk.events.append(Event(wk.time, "ball_out", side, None, px, py, f"{bx:.3f},{by:.3f}"))
-        elif (bx - g.stuck_x) ** 2 + (by - g.stuck_y) ** 2 > rs.stuck_radius**2:
+        else:
+            self._stuck_rule(wk, world, keys, bx, by)
+        self._half_over(wk, world, keys)
+
+    def _stuck_rule(self, wk: _Work, world: PhysicsWorld, keys: list[RobotKey], bx: float, by: float) -> None:
+        """A ball in play that has not left its anchor's circle for ``stuck_time`` s is moved."""
+        g = wk.g
+        if (bx - g.stuck_x) ** 2 + (by - g.stuck_y) ** 2 > self._stuck_r2:
             g.stuck_x, g.stuck_y, g.stuck_since = bx, by, g.clock
-        elif g.clock - g.stuck_since >= rs.stuck_time - _EPS:
-            px, py = rules.stuck_placement(spec, bx, by, list(zip(wk.x, wk.y, strict=True)))
+        elif g.clock - g.stuck_since >= self._stuck_t:
+            px, py = rules.stuck_placement(self.spec, bx, by, [wk.xy(i) for i in range(len(keys))])
             self._place_ball(wk, world, px, py)
             wk.events.append(Event(wk.time, "stuck_ball", None, None, px, py, f"{bx:.3f},{by:.3f}"))
-        self._half_over(wk, world, keys)
 
     def _half_over(self, wk: _Work, world: PhysicsWorld, keys: list[RobotKey]) -> bool:
         g = wk.g

@@ -27,11 +27,12 @@ from typing import Protocol
 import numpy as np
 
 from soccermdp.domain.sim.engine import Engine
+from soccermdp.domain.sim.fastnew import maker
 from soccermdp.domain.sim.noise import NoiseProfile
 from soccermdp.domain.sim.perception import BallMemory, Perceiver
 from soccermdp.domain.sim.spec import MAX_DURATION, SimSpec
 from soccermdp.domain.sim.state import Event, SimState
-from soccermdp.domain.sim.types import Annotation, Brain, Perception, RobotCommand, RobotKey, Side
+from soccermdp.domain.sim.types import Annotation, Brain, GamePhase, Perception, RobotCommand, RobotKey, Side
 from soccermdp.errors import InputError
 
 
@@ -89,6 +90,9 @@ class Decision:
     command: RobotCommand
     annotation: Annotation
     sign: float
+
+
+_decision = maker(Decision)  # Decision(key, command, annotation, sign), built faster (see fastnew)
 
 
 @dataclass(frozen=True, slots=True)
@@ -226,12 +230,14 @@ def run_match(
     delays_of = getattr(brains, "delays", None)  # optional: a pool that charges thinking time
     pending: dict[int, dict[RobotKey, RobotCommand]] = {}  # tick -> commands taking effect then
     busy: dict[RobotKey, int] = {}  # robot -> tick at which its current thought takes effect
+    perceive = perceiver.perceive
     while True:
         rel = state.tick - t0
-        if rel % fticks == 0 or state.finished:
+        finished = state.game.phase is GamePhase.FINISHED
+        if rel % fticks == 0 or finished:
             for s in sinks:
                 s.frame(state)
-        if state.finished:
+        if finished:
             break
         if rel % dticks == 0:
             history.append(state)
@@ -239,20 +245,21 @@ def run_match(
             for i, k in enumerate(keys):
                 if busy and busy.get(k, -1) > state.tick:
                     continue  # still thinking about an earlier perception
-                p, memory[i] = perceiver.perceive(history, k, per_rngs[i], memory[i])
+                p, memory[i] = perceive(history, k, per_rngs[i], memory[i])
                 requests.append((k, p))
             answers = brains.think(requests)
-            delays = list(delays_of()) if callable(delays_of) else [0.0] * len(requests)
+            delays = list(delays_of()) if callable(delays_of) else None
             commands = {}
             decisions = []
+            home_sign = 1.0 if state.game.half == 1 else -1.0  # as SimState.attacks_positive_x
             for i, ((k, _), (cmd, ann)) in enumerate(zip(requests, answers, strict=True)):
-                lag = _delay_ticks(delays[i], spec.physics_hz)
+                lag = 0 if delays is None else _delay_ticks(delays[i], spec.physics_hz)
                 if lag == 0:
                     commands[k] = cmd
                 else:
                     pending.setdefault(state.tick + lag, {})[k] = cmd
                     busy[k] = state.tick + lag
-                decisions.append(Decision(k, cmd, ann, 1.0 if state.attacks_positive_x(k.side) else -1.0))
+                decisions.append(_decision(k, cmd, ann, home_sign if k.side is Side.HOME else -home_sign))
             for s in sinks:
                 s.decisions(state.time, decisions)
         due = pending.pop(state.tick, None)

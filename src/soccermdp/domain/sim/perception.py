@@ -15,6 +15,7 @@ in the world), so team code never mirrors anything.
 from __future__ import annotations
 
 import math
+import operator
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -22,9 +23,11 @@ import numpy as np
 
 from soccermdp.domain.frame import Point, Pose, wrap_angle
 from soccermdp.domain.sim import referee as rules
+from soccermdp.domain.sim.fastnew import maker
 from soccermdp.domain.sim.noise import PerceptionNoise
 from soccermdp.domain.sim.spec import SimSpec
 from soccermdp.domain.sim.state import SimState
+from soccermdp.domain.sim.tick_kernel import seen_poses
 from soccermdp.domain.sim.types import GamePhase, Perception, RobotKey, SeenRobot, Side
 
 _ORIGIN = Point(0.0, 0.0)
@@ -64,6 +67,23 @@ class _Truth:
     ball: tuple[float, float, float, float]
     #: Noise-free SeenRobot lists per frame sign, built on first use.
     seen: dict[float, list[SeenRobot]]
+    #: Per robot (state order): number, side, goalie.
+    who: list[tuple[int, Side, bool]]
+    #: The robots' keys, and their indices by the key objects' identity.
+    keys: list[RobotKey]
+    index: dict[int, int]
+    #: xs, ys, ths as one (3, n) array, for the compiled noisy pose computation (noisy only).
+    array: np.ndarray
+
+
+_BEFORE_PLAY = (GamePhase.INITIAL, GamePhase.READY, GamePhase.SET)
+_NO_ARRAY = np.zeros((3, 0))
+# the constructors, all fields positional (see fastnew: the same objects, built faster)
+_pose = maker(Pose)
+_seen = maker(SeenRobot)
+_point = maker(Point)
+_perception = maker(Perception)
+_memory = maker(BallMemory)
 
 
 class Perceiver:
@@ -75,6 +95,13 @@ class Perceiver:
         self._ready_poses: dict[tuple[bool, int], Pose] = {}
         self._truth_for: SimState | None = None
         self._truth_cache: _Truth | None = None
+        nz = noise
+        self._noisy = nz.own_xy > 0.0 or nz.robot_xy > 0.0 or nz.own_theta > 0.0 or nz.robot_theta > 0.0
+        noisy_ball = nz.ball_xy > 0.0 or nz.ball_xy_per_m > 0.0 or nz.ball_velocity > 0.0
+        self._draw = self._noisy or noisy_ball
+        self._detect = nz.miss > 0.0 or nz.miss_per_m > 0.0
+        self._sigma = np.array([nz.own_xy, nz.own_theta, nz.robot_xy, nz.robot_theta], dtype=np.float64)
+        self._poses = np.zeros(0)
 
     def ready_pose(self, kicking: bool, number: int) -> Pose:
         key = (kicking, number)
@@ -103,7 +130,15 @@ class Perceiver:
             ba.vx + u * (bb.vx - ba.vx),
             ba.vy + u * (bb.vy - ba.vy),
         )
-        t = _Truth(now, xs, ys, ths, ball, {})
+        keys = [r.key for r in now.robots]
+        last = self._truth_cache
+        if last is not None and len(last.keys) == len(keys) and all(map(operator.is_, last.keys, keys)):
+            who, index = last.who, last.index  # the same robots as at the last instant
+        else:
+            who = [(k.number, k.side, k.number == 1) for k in keys]
+            index = {id(k): i for i, k in enumerate(keys)}
+        array = np.array([xs, ys, ths], dtype=np.float64) if self._noisy else _NO_ARRAY
+        t = _Truth(now, xs, ys, ths, ball, {}, who, keys, index, array)
         self._truth_for, self._truth_cache = now, t
         return t
 
@@ -112,10 +147,8 @@ class Perceiver:
         if seen is None:
             turn = 0.0 if sign > 0.0 else math.pi
             seen = [
-                SeenRobot(
-                    r.key.number, Pose(sign * x, sign * y, wrap_angle(th + turn)), goalie=r.key.number == 1
-                )
-                for r, x, y, th in zip(t.now.robots, t.xs, t.ys, t.ths, strict=True)
+                _seen(num, _pose(sign * x, sign * y, wrap_angle(th + turn)), goalie, False)
+                for (num, _, goalie), x, y, th in zip(t.who, t.xs, t.ys, t.ths, strict=True)
             ]
             t.seen[sign] = seen
         return seen
@@ -131,44 +164,40 @@ class Perceiver:
         t = self._truth(history)
         now = t.now
         nz = self.noise
-        n_rob = len(now.robots)
-        sign = 1.0 if now.attacks_positive_x(key.side) else -1.0
-        turn = 0.0 if sign > 0.0 else math.pi
-        noisy = nz.own_xy > 0.0 or nz.robot_xy > 0.0 or nz.own_theta > 0.0 or nz.robot_theta > 0.0
-        noisy_ball = nz.ball_xy > 0.0 or nz.ball_xy_per_m > 0.0 or nz.ball_velocity > 0.0
+        who = t.who
+        n_rob = len(who)
+        g = now.game
+        side, number = key.side, key.number
+        sign = 1.0 if (side is Side.HOME) == (g.half == 1) else -1.0  # SimState.attacks_positive_x
         # one draw per decision: 3 per robot, 4 for the ball, 1 for detection
-        z = rng.standard_normal(3 * n_rob + 4).tolist() if (noisy or noisy_ball) else None
-        detect = float(rng.random()) if (nz.miss > 0.0 or nz.miss_per_m > 0.0) else 1.0
-        exact = None if noisy else self._exact_seen(t, sign)
-        me: SeenRobot | None = None
+        z = rng.standard_normal(3 * n_rob + 4) if self._draw else None
+        detect = float(rng.random()) if self._detect else 1.0
+        i_me = t.index.get(id(key), -1)
+        if i_me < 0 or t.keys[i_me] is not key:  # an equal key, not the state's own object
+            i_me = next((i for i, (num, rside, _) in enumerate(who) if num == number and rside is side), -1)
+        if i_me < 0:
+            raise KeyError(key)
         mates: list[SeenRobot] = []
         opps: list[SeenRobot] = []
-        mx = my = 0.0
-        side, number = key.side, key.number
-        for i, r in enumerate(now.robots):
-            rk = r.key
-            mine = rk.number == number and rk.side is side
-            if exact is not None:
-                seen = exact[i]
-            else:
-                x, y, th = t.xs[i], t.ys[i], t.ths[i]
-                if z is not None:
-                    sxy, sth = (nz.own_xy, nz.own_theta) if mine else (nz.robot_xy, nz.robot_theta)
-                    x += sxy * z[3 * i]
-                    y += sxy * z[3 * i + 1]
-                    th += sth * z[3 * i + 2]
-                seen = SeenRobot(
-                    rk.number, Pose(sign * x, sign * y, wrap_angle(th + turn)), goalie=rk.number == 1
-                )
-            if mine:
-                me = seen
-                mx, my = t.xs[i], t.ys[i]
-            elif rk.side is side:
-                mates.append(seen)
-            else:
-                opps.append(seen)
-        if me is None:
-            raise KeyError(key)
+        if self._noisy:
+            assert z is not None
+            if len(self._poses) != 3 * n_rob:
+                self._poses = np.zeros(3 * n_rob)
+            seen_poses(t.array, z, i_me, self._sigma, sign, self._poses)
+            v = self._poses.tolist()
+            for i, (num, rside, goalie) in enumerate(who):
+                seen = _seen(num, _pose(v[3 * i], v[3 * i + 1], v[3 * i + 2]), goalie, False)
+                if i == i_me:
+                    me = seen
+                else:
+                    (mates if rside is side else opps).append(seen)
+        else:
+            exact = self._exact_seen(t, sign)
+            me = exact[i_me]
+            for i, seen in enumerate(exact):
+                if i != i_me:
+                    (mates if who[i][1] is side else opps).append(seen)
+        mx, my = t.xs[i_me], t.ys[i_me]
         bx, by, bvx, bvy = t.ball
         dist = math.hypot(bx - mx, by - my)
         p_miss = min(0.95, nz.miss + nz.miss_per_m * dist)
@@ -177,35 +206,29 @@ class Perceiver:
             if z is not None:
                 s = nz.ball_xy + nz.ball_xy_per_m * dist
                 k = 3 * n_rob
-                bx += s * z[k]
-                by += s * z[k + 1]
-                bvx += nz.ball_velocity * z[k + 2]
-                bvy += nz.ball_velocity * z[k + 3]
-            ball = Point(sign * bx, sign * by)
-            memory = BallMemory(Point(sign * bvx, sign * bvy))
-        g = now.game
-        ours = side
-        score_ours, score_theirs = (
-            (g.score_home, g.score_away) if ours is Side.HOME else (g.score_away, g.score_home)
-        )
+                bx += s * z.item(k)
+                by += s * z.item(k + 1)
+                bvx += nz.ball_velocity * z.item(k + 2)
+                bvy += nz.ball_velocity * z.item(k + 3)
+            ball = _point(sign * bx, sign * by)
+            memory = _memory(_point(sign * bvx, sign * bvy))
+        home = side is Side.HOME
         pending = g.kickoff_pending and g.phase is not GamePhase.FINISHED
-        ready = None
-        if g.phase in (GamePhase.INITIAL, GamePhase.READY, GamePhase.SET):
-            ready = self.ready_pose(g.kickoff is ours, number)
-        perception = Perception(
-            time=now.time,
-            phase=g.phase,
-            me=me,
-            teammates=tuple(mates),
-            opponents=tuple(opps),
-            ball=ball,
-            ball_velocity=memory.velocity,
-            our_kickoff=pending and g.kickoff is ours,
-            score_ours=score_ours,
-            score_theirs=score_theirs,
-            ready_pose=ready,
-            their_kickoff=pending and g.kickoff is not ours,
-            time_left=max(0.0, g.half_duration - g.clock),
-            half=g.half,
+        ours = g.kickoff is side
+        perception = _perception(
+            now.time,
+            g.phase,
+            me,
+            tuple(mates),
+            tuple(opps),
+            ball,
+            memory.velocity,
+            pending and ours,
+            g.score_home if home else g.score_away,
+            g.score_away if home else g.score_home,
+            self.ready_pose(ours, number) if g.phase in _BEFORE_PLAY else None,
+            pending and not ours,
+            max(0.0, g.half_duration - g.clock),
+            g.half,
         )
         return perception, memory

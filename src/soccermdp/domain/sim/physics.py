@@ -17,19 +17,25 @@ contacts never spin them, so a robot's heading is exactly the integral of its
 commanded turn rate and is kept by the engine, not by pymunk.
 
 Bodies are read and written in one batch call each per tick
-(:mod:`pymunk.batch`): per-attribute access from Python costs more than the
-physics step itself.
+(:mod:`pymunk.batch`'s Chipmunk iterators): per-attribute access from Python
+costs more than the physics step itself.  The buffers are numpy arrays that
+live as long as the world, so the engine's compiled controller reads
+``out`` and writes ``vel`` in place; ``out`` holds pymunk's bodies as
+read back after the last step, or as loaded or teleported since.  The batch
+calls visit the space's static body too (last): its velocity entry is kept
+at zero (it enters every contact with a wall, post or net).
 """
 
 from __future__ import annotations
 
-import array
 import math
 from collections.abc import Sequence
-from typing import Any, cast
+from typing import Any
 
+import numpy as np
 import pymunk
 import pymunk.batch as pb
+from pymunk._chipmunk_cffi import ffi, lib
 
 from soccermdp.domain.sim.spec import SimSpec
 
@@ -38,6 +44,8 @@ BALL, ROBOT, POST, NET, WALL = 1, 2, 3, 4, 5
 _FIELDS = pb.BodyFields.POSITION | pb.BodyFields.VELOCITY
 _VEL = pb.BodyFields.VELOCITY
 _LAYOUT = pb.get_body_layout(_FIELDS)
+_each_body = lib.cpSpaceEachBody
+_step = lib.cpSpaceStep
 if (
     _LAYOUT[pb.BodyFields.POSITION] != (0, 2)
     or _LAYOUT[pb.BodyFields.VELOCITY] != (2, 2)
@@ -85,12 +93,49 @@ class PhysicsWorld:
             self.controls.append(control)
         self._robot_of: dict[int, int] = {id(s): i for i, s in enumerate(self._robot_shapes())}
         self._add_statics()
-        ids = [b.id for b in space.bodies]
-        if ids != [b.id for b in self.bodies + self.controls]:  # the batch API works in native order
+        # The batch calls visit every body in Chipmunk's order, the space's static body last
+        # (it has a velocity too, which enters every contact with a wall, post or net).
+        ids = pb.Buffer()
+        pb.get_space_bodies(space, pb.BodyFields.BODY_ID, ids)
+        order = [b.id for b in self.bodies + self.controls] + [space.static_body.id]
+        if np.frombuffer(ids.int_buf(), dtype=np.uintp).tolist() != order:
             raise RuntimeError("pymunk body order differs from insertion order")
         space.on_collision(BALL, ROBOT, begin=self._on_touch)
-        self._buf = pb.Buffer()
-        self._out = pb.Buffer()
+        # pb.set_space_bodies and pb.get_space_bodies with their per-call setup (a fresh
+        # pmBatchedData, a cffi view of the input) done once: the two C calls remain.
+        nb = len(order)
+        #: Written before each step: [vx, vy] per body (ball, robots, control bodies, the
+        #: static body).  The static body's entries stay 0.0.
+        self.vel = np.zeros(2 * nb)
+        self._vin = pb.Buffer()
+        self._vin.set_float_buf(self.vel)  # pymunk reads the numpy array itself
+        self._vout = pb.Buffer()
+        self._set = self._batch(_VEL, self._vin)
+        self._get = self._batch(_FIELDS, self._vout)
+        self._set_fn = ffi.addressof(lib, "pmSpaceBodySetIteratorFuncBatched")
+        self._get_fn = ffi.addressof(lib, "pmSpaceBodyGetIteratorFuncBatched")
+        self._cspace = space._space
+        self._vin_arr = self._vin._float_arr
+        self._vout_arr = self._vout._float_arr
+        self._read()  # grows pymunk's output array to its final size (it only grows when full)
+        out = self._vout_arr.arr
+        self._read()
+        if self._vout_arr.arr != out or self._vout_arr.num != 4 * nb:  # pragma: no cover
+            raise RuntimeError("pymunk's batch output array moved; soccermdp needs it fixed")
+        #: Read after each step: [x, y, vx, vy] per body, in the order of ``vel``.
+        self.out = np.frombuffer(ffi.buffer(out, 8 * 4 * nb), dtype=np.float64)
+
+    @staticmethod
+    def _batch(fields: pb.BodyFields, buf: pb.Buffer) -> Any:
+        data = ffi.new("pmBatchedData *")
+        data.fields = fields.value
+        data.floatArray = buf._float_arr
+        data.intArray = buf._int_arr
+        return data
+
+    def _read(self) -> None:
+        self._vout_arr.num = 0
+        _each_body(self._cspace, self._get_fn, self._get)
 
     def _robot_shapes(self) -> list[pymunk.Shape]:
         return [next(iter(b.shapes)) for b in self.bodies[1:]]
@@ -143,29 +188,32 @@ class PhysicsWorld:
         for body, (x, y, vx, vy) in zip(self.bodies[1:], robots, strict=True):
             body.position = (x, y)
             body.velocity = (vx, vy)
+        self._read()
+        # the values as given (pymunk turns a position of -0.0 into 0.0)
+        self.out[: 4 + 4 * len(robots)] = [*ball, *(v for r in robots for v in r)]
 
     def place(self, index: int, x: float, y: float) -> None:
         """Teleport body ``index`` (0 ball, 1.. robots) to (x, y), at rest."""
         body = self.bodies[index]
         body.position = (x, y)
         body.velocity = (0.0, 0.0)
+        self.out[4 * index : 4 * index + 4] = (x, y, 0.0, 0.0)  # as given, like load
 
-    def tick(self, velocities: array.array[float]) -> list[float]:
-        """Set velocities (vx, vy per body: ball, robots, control bodies), step ``dt``, read back.
+    def tick(self) -> None:
+        """Set ``vel`` (vx, vy per body: ball, robots, control bodies), step ``dt``, read ``out``.
 
         The robots' entries should be their current velocities (as read back
         last time); the control bodies' entries are the wanted walking
-        velocities.  Returns [x, y, vx, vy] per body in the same order.
+        velocities.  ``out`` then holds [x, y, vx, vy] per body in the same order.
+
+        ``cpSpaceStep`` is called directly: ``pymunk.Space.step`` adds only
+        checks of newly added bodies and deferred additions, removals and
+        post-step callbacks, none of which this world has after construction.
         """
         self.touches.clear()
-        buf = self._buf
-        buf.set_float_buf(velocities)
-        pb.set_space_bodies(self.space, _VEL, buf)
-        self.space.step(self.dt)
-        return self.read()
-
-    def read(self) -> list[float]:
-        out = self._out
-        out.clear()
-        pb.get_space_bodies(self.space, _FIELDS, out)
-        return cast("list[float]", memoryview(out.float_buf()).cast("d").tolist())
+        space = self._cspace
+        self._vin_arr.num = 0  # the set iterator consumes the array from the start
+        _each_body(space, self._set_fn, self._set)
+        _step(space, self.dt)
+        self._vout_arr.num = 0  # the get iterator appends
+        _each_body(space, self._get_fn, self._get)

@@ -78,10 +78,15 @@ def initial_poses(spec: SimSpec) -> tuple[Pose, ...]:
 
 def legal_kickoff_pose(spec: SimSpec, pose: Pose, kicking: bool) -> bool:
     """SPL kick-off rule (own frame): own half, on the field; defenders outside the centre circle."""
+    return legal_kickoff_xy(spec, pose.x, pose.y, kicking)
+
+
+def legal_kickoff_xy(spec: SimSpec, x: float, y: float, kicking: bool) -> bool:
+    """:func:`legal_kickoff_pose` of a robot at (x, y), own frame (the heading does not matter)."""
     f = spec.field
-    if pose.x > 0.0 or pose.x < -f.half_length or abs(pose.y) > f.half_width:
+    if x > 0.0 or x < -f.half_length or abs(y) > f.half_width:
         return False
-    return kicking or math.hypot(pose.x, pose.y) >= spec.referee.centre_circle_radius
+    return kicking or math.hypot(x, y) >= spec.referee.centre_circle_radius
 
 
 def out_placement(spec: SimSpec, x: float, y: float, offender_sign: float) -> tuple[float, float]:

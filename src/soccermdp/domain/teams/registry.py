@@ -36,6 +36,9 @@ class TeamSpec:
 #: the kicker's heading error (own_theta 0.05 rad, alignment tolerance), rounded.
 ROBUST_KICK_ANGLE_SD = 0.1
 ROBUST_KICK_DISTANCE_SD = 0.1
+#: How far (m) from a kick's path a robot stops the ball, for ``mdp-blocking``: body and ball
+#: radius (0.15 m) plus what a robot reaches while the ball passes it.
+BLOCK_RADIUS = 0.4
 
 _TEAMS: tuple[TeamSpec, ...] = (
     TeamSpec(
@@ -61,9 +64,22 @@ _TEAMS: tuple[TeamSpec, ...] = (
     TeamSpec(
         "mdp-robust",
         "mdp whose kicking decision scores every kick over the realistic kick scatter"
-        " (0.1 rad, 10 %; docs/model.md): our improvement",
+        " (0.1 rad, 10 %; docs/model.md)",
         mdp_variant(
             MdpVariant(), {"kick_angle_sd": ROBUST_KICK_ANGLE_SD, "kick_distance_sd": ROBUST_KICK_DISTANCE_SD}
+        ),
+    ),
+    TeamSpec(
+        "mdp-blocking",
+        f"mdp-robust whose kicks can also be blocked: a robot within {BLOCK_RADIUS:g} m of a kick's"
+        " path stops it (docs/model.md): our improvement",
+        mdp_variant(
+            MdpVariant(),
+            {
+                "kick_angle_sd": ROBUST_KICK_ANGLE_SD,
+                "kick_distance_sd": ROBUST_KICK_DISTANCE_SD,
+                "block_radius": BLOCK_RADIUS,
+            },
         ),
     ),
     # ablations of the paper's framework (docs/teams.md)
