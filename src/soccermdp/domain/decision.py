@@ -40,14 +40,12 @@ def decide(situation: Situation, start: BallControlValue | None = None) -> Decis
     kicks = evaluate_kicks(f, params, value, situation.ball, own_xy, opp_xy)
     ball = kicks.ball  # clamped onto the field
     roles = assign_roles(situation.own, ball)
-    p_now, _ = kernels.split(
-        kernels.nearest(own_xy, ball.x, ball.y), kernels.nearest(opp_xy, ball.x, ball.y)
-    )
+    d_opp = float(kernels.nearest(opp_xy, ball.x, ball.y))
+    p_now, _ = kernels.split(kernels.nearest(own_xy, ball.x, ball.y), d_opp)
     positioning: dict[int, PositioningChoice] = {}
     if roles.kicker is not None and roles.positioning:
         kicker = roles.kicker
         d_kick = kicker.pose.point.distance_to(ball)
-        d_opp = float(kernels.nearest(opp_xy, ball.x, ball.y))
         kicker_speed = situation.speed_of(kicker)
         row = {r.id: k for k, r in enumerate(r for r in situation.own if not r.penalised)}
         weight = float(p_now) if params.opponent_term else 1.0

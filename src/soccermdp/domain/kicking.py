@@ -30,6 +30,9 @@ class Outcome(IntEnum):
     OUT = 2
 
 
+_OUTCOMES = {o.value: o for o in Outcome}  # a dict lookup: Outcome(v) is ten times slower
+
+
 @dataclass(frozen=True, slots=True)
 class Kick:
     """One kick action: direction and ideal distance, its target and value."""
@@ -68,7 +71,7 @@ class KickEvaluation:
             distance=float(self.distances[k % ns]),
             target=Point(float(self.targets[k, 0]), float(self.targets[k, 1])),
             q=float(self.q_us[k] if ours else self.q_them[k]),
-            outcome=Outcome(int(self.outcomes[k])),
+            outcome=_OUTCOMES[int(self.outcomes[k])],
         )
 
     @property
@@ -92,8 +95,25 @@ def kick_set(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
     return angles, dists
 
 
+_last_set: tuple[DecisionParams, tuple[np.ndarray, np.ndarray]] | None = None
+
+
+def _kick_set_of(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`kick_set`, remembering the last params object (hashing it costs more than the rest)."""
+    global _last_set
+    last = _last_set
+    if last is not None and last[0] is params:
+        return last[1]
+    out = kick_set(params)
+    _last_set = (params, out)
+    return out
+
+
 def clamp_ball(field: FieldSpec, ball: Point) -> Point:
     """A ball seen off the field is decided for at the nearest point on the field."""
+    hx, hy = 0.5 * field.length, 0.5 * field.width
+    if -hx <= ball.x <= hx and -hy <= ball.y <= hy:
+        return ball
     return Point(
         min(max(ball.x, -field.half_length), field.half_length),
         min(max(ball.y, -field.half_width), field.half_width),
@@ -143,19 +163,20 @@ def evaluate_kicks(
     Targets and outcomes stay the ideal, unblocked ones.
     """
     z = clamp_ball(field, ball)
-    angles, dists = kick_set(params)
+    angles, dists = _kick_set_of(params)
     g = value.grid
-    hl, hw, hg = field.half_length, field.half_width, 0.5 * field.goal_width
+    hl, hw, hg = 0.5 * field.length, 0.5 * field.width, 0.5 * field.goal_width
     v0, v1 = value.own, value.opp
+    x0, y0 = float(g.xs[0]), float(g.ys[0])
+    block = params.block_radius
 
     def values(d: np.ndarray, a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         t, qu, qt, o = kernels.kick_values(
-            z.x, z.y, d, a, hl, hw, hg, v0, v1, g.xs[0], g.ys[0], g.dx, g.dy, own_xy, opp_xy,
+            z.x, z.y, d, a, hl, hw, hg, v0, v1, x0, y0, g.dx, g.dy, own_xy, opp_xy,
         )
-        if params.block_radius > 0.0:  # our kick stopped by an opponent: they play it (layer 1)
-            r = params.block_radius
-            kernels.block_kicks(z.x, z.y, t, qu, opp_xy, r, hl, hw, v1, g.xs[0], g.ys[0], g.dx, g.dy)
-            kernels.block_kicks(z.x, z.y, t, qt, own_xy, r, hl, hw, v0, g.xs[0], g.ys[0], g.dx, g.dy)
+        if block > 0.0:  # our kick stopped by an opponent: they play it (layer 1)
+            kernels.block_kicks(z.x, z.y, t, qu, opp_xy, block, hl, hw, v1, x0, y0, g.dx, g.dy)
+            kernels.block_kicks(z.x, z.y, t, qt, own_xy, block, hl, hw, v0, x0, y0, g.dx, g.dy)
         return t, qu, qt, o
 
     targets, q_us, q_them, outcomes = values(dists, angles)

@@ -6,6 +6,7 @@ robot of the team reaches the same assignment, so nothing is negotiated.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from enum import Enum
 
@@ -54,7 +55,8 @@ def assign_roles(own: tuple[RobotState, ...], ball: Point) -> Roles:
         if goalie is None:
             return Roles(by_id, None, ())
         return Roles(by_id, goalie, ())
-    kicker = min(field_players, key=lambda r: (r.pose.point.distance_to(ball), r.id))
+    bx, by = ball.x, ball.y
+    kicker = min(field_players, key=lambda r: (math.hypot(r.pose.x - bx, r.pose.y - by), r.id))
     by_id[kicker.id] = Role.KICKER
     positioning = tuple(r for r in field_players if r is not kicker)
     for r in positioning:

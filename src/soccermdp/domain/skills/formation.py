@@ -26,6 +26,8 @@ number   kick-off pose               why
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 from soccermdp.domain.config import FieldSpec
 from soccermdp.domain.frame import Pose
 from soccermdp.domain.sim.types import STAND, BodySpec, GamePhase, Perception, RobotCommand
@@ -45,6 +47,7 @@ _FRACTIONS: dict[int, tuple[float, float]] = {
 KICKOFF_DISTANCE = 0.3
 
 
+@lru_cache(maxsize=256)  # asked by every robot ten times a second outside PLAYING
 def kickoff_pose(number: int, field: FieldSpec, our_kickoff: bool) -> Pose:
     """The legal kick-off pose of robot ``number`` (own half, facing +x)."""
     if number == 1:

@@ -118,9 +118,8 @@ class MdpBrain(TeamBrain):
         b = ev.ball
         me = perception.me.number
         role = d.roles.by_id.get(me, Role.POSITIONING)
-        best = ev.best_kick
-        opponent = ev.opponent_kick
-        opp_kick = KickCandidate(opponent.target, opponent.q)
+        best = _candidate(ev.targets, ev.q_us, ev.best)
+        opp_kick = _candidate(ev.targets, ev.q_them, ev.worst)
         if role is Role.KICKER and self.variant.kicking == "chaser":
             cmd, ann = shoot(perception, self.body, self.field, b, self.max_kick)
             return cmd, replace(ann, opponent_kick=opp_kick, mode="shoot", value=d.value)
@@ -136,31 +135,26 @@ class MdpBrain(TeamBrain):
             others = sorted(r.id for r in d.situation.own if d.roles.by_id.get(r.id) is Role.POSITIONING)
             t = formation_target(self.field, b, others.index(me) if me in others else 0)
             cmd = go_to(perception, self.body, Pose(t.x, t.y, math.atan2(b.y - t.y, b.x - t.x)))
-            return cmd, Annotation(
-                "P", (), KickCandidate(best.target, best.q), opp_kick, t, "formation", value=d.value
-            )
+            return cmd, Annotation("P", (), best, opp_kick, t, "formation", value=d.value)
         if role is Role.POSITIONING and me in d.positioning:
             choice = d.positioning[me]
             t = choice.target
             heading = math.atan2(b.y - t.y, b.x - t.x)
             cmd = go_to(perception, self.body, Pose(t.x, t.y, heading))
-            return cmd, Annotation(
-                "P", (), KickCandidate(best.target, best.q), opp_kick, t, choice.mode, value=d.value
-            )
-        act = keep_goal(perception, self.body, self.field, b, (best.angle, best.distance), self.max_kick)
+            return cmd, Annotation("P", (), best, opp_kick, t, choice.mode, value=d.value)
+        top = ev.best_kick
+        act = keep_goal(perception, self.body, self.field, b, (top.angle, top.distance), self.max_kick)
         if act.clearing:
             return act.command, Annotation(
                 "G",
                 _candidates(d),
-                KickCandidate(best.target, best.q),
+                best,
                 opp_kick,
                 act.target,
                 "clear",
                 d.value,
             )
-        return act.command, Annotation(
-            "G", (), KickCandidate(best.target, best.q), opp_kick, act.target, "guard", d.value
-        )
+        return act.command, Annotation("G", (), best, opp_kick, act.target, "guard", d.value)
 
     def _guarding(self, perception: Perception, ball: Point) -> bool:
         """A goalie that will not clear acts on nothing the decision core says: it skips it.
@@ -183,6 +177,11 @@ class MdpBrain(TeamBrain):
                 return k
         self._commit = (ev.best, ev.ball)
         return ev.best
+
+
+def _candidate(targets: np.ndarray, q: np.ndarray, k: int) -> KickCandidate:
+    x, y = targets[k].tolist()
+    return KickCandidate(Point(x, y), float(q[k]))
 
 
 def _candidates(d: Decision) -> KickCandidates:
