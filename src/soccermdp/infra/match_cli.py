@@ -28,7 +28,7 @@ from soccermdp.domain.sim.match import (
     match_streams,
     run_match,
 )
-from soccermdp.domain.sim.noise import noise_profile
+from soccermdp.domain.sim.noise import PROFILES, noise_profile
 from soccermdp.domain.sim.scenario import initial_state, parse_scenario, scenario_state
 from soccermdp.domain.sim.spec import MAX_ROBOTS, SimSpec, sim_spec
 from soccermdp.domain.sim.types import Brain, RobotKey, Side
@@ -287,7 +287,9 @@ def add_parser(sub: Any) -> None:
     p.add_argument(
         "--duration", type=float, default=600.0, help="playing time in s, both halves (default 600)"
     )
-    p.add_argument("--noise", default="perfect", help="noise profile: perfect or realistic (default perfect)")
+    p.add_argument(
+        "--noise", default="perfect", help=f"noise profile: {', '.join(PROFILES)} (default perfect)"
+    )
     p.add_argument("--field", default="spl2009", help="field preset (default spl2009)")
     p.add_argument("--robots", type=int, default=None, help="robots per team (default: the preset's)")
     p.add_argument("--scenario", default=None, help="start from this situation (JSON file)")

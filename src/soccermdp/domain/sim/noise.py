@@ -95,7 +95,20 @@ REALISTIC = NoiseProfile(
     ),
 )
 
-PROFILES: dict[str, NoiseProfile] = {p.name: p for p in (PERFECT, REALISTIC)}
+#: The two halves of ``realistic``, to tell what each costs a team (docs/results.md's kicking study).
+REALISTIC_PERCEPTION = NoiseProfile("realistic-perception", REALISTIC.perception, ActuationNoise())
+#: Only the realistic kick scatter: perception and walking exact.
+REALISTIC_KICKS = NoiseProfile(
+    "realistic-kicks",
+    PerceptionNoise(),
+    ActuationNoise(
+        kick_angle=REALISTIC.actuation.kick_angle, kick_strength=REALISTIC.actuation.kick_strength
+    ),
+)
+
+PROFILES: dict[str, NoiseProfile] = {
+    p.name: p for p in (PERFECT, REALISTIC, REALISTIC_PERCEPTION, REALISTIC_KICKS)
+}
 
 
 def noise_profile(name: str, key: str = "noise") -> NoiseProfile:

@@ -12,6 +12,7 @@ import os
 import sys
 from typing import Any
 
+from soccermdp.domain.sim.noise import PROFILES
 from soccermdp.errors import InputError
 from soccermdp.infra.tournament.plan import MatchOptions, TournamentConfig
 
@@ -101,7 +102,9 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--matches", type=int, default=10, help="matches per pairing (default 10)")
     p.add_argument("--seed", type=int, default=0, help="tournament seed (default 0)")
     p.add_argument("--duration", type=float, default=600.0, help="playing time per match, s (default 600)")
-    p.add_argument("--noise", default="perfect", help="noise profile: perfect or realistic (default perfect)")
+    p.add_argument(
+        "--noise", default="perfect", help=f"noise profile: {', '.join(PROFILES)} (default perfect)"
+    )
     p.add_argument("--field", default="spl2009", help="field preset (default spl2009)")
     p.add_argument("--robots", type=int, default=None, help="robots per team (default: the preset's)")
     p.add_argument("--workers", type=int, default=None, help="local worker processes (default: CPU count)")
