@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gzip
 import json
 import subprocess
 import sys
@@ -118,6 +119,9 @@ def write(tmp_path: Path, obj: object) -> str:
         (["--robots", "40"], "--robots"),
         (["--log", "/nonexistent-dir/x/m.gz"], "/nonexistent-dir/x/m.gz"),
         (["--scenario", "/nonexistent.json"], "/nonexistent.json"),
+        (["--placement", "-0.1"], "--placement"),
+        (["--placement", "nan"], "--placement"),
+        (["--placement", "0.6"], "--placement"),
     ],
 )
 def test_bad_input_is_one_line_and_exit_2(
@@ -185,3 +189,40 @@ def test_real_cli_with_registry_teams(tmp_path: Path) -> None:
     assert q.returncode == 2
     assert "nobody" in q.stderr
     assert "Traceback" not in q.stderr
+
+
+def _frames(path: Path) -> list[str]:
+    """The log without its header (which names the seed)."""
+    with gzip.open(path, "rt") as f:
+        return f.read().splitlines()[1:]
+
+
+def test_placement_makes_perfect_noise_seeds_play_different_matches(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    # real, deterministic teams: with perfect noise only the start can tell two seeds apart
+    base = ["match", "--home", "chaser", "--away", "chaser", "--duration", "10", "--noise", "perfect"]
+
+    def log(name: str, *extra: str) -> list[str]:
+        code = match_cli.main([*base, *extra, "--log", str(tmp_path / name)], match_cli.registry_resolve)
+        assert code == 0
+        return _frames(tmp_path / name)
+
+    assert log("s1.gz", "--seed", "1") == log("s2.gz", "--seed", "2")
+    placed1 = log("p1.gz", "--seed", "1", "--placement", "0.05")
+    assert placed1 != log("p2.gz", "--seed", "2", "--placement", "0.05")
+    assert placed1 != log("s1.gz", "--seed", "1")
+    assert placed1 == log("p1b.gz", "--seed", "1", "--placement", "0.05")
+    with gzip.open(tmp_path / "p1.gz", "rt") as f:
+        assert json.loads(f.readline())["options"]["placement"] == 0.05
+    capsys.readouterr()
+
+
+def test_placement_and_a_scenario_exclude_each_other(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    scenario = write(tmp_path, {"ball": [0, 0]})
+    code, _, err = run([*BASE, "--placement", "0.05", "--scenario", scenario], capsys)
+    assert code == 2
+    assert "--placement" in err
+    assert "Traceback" not in err

@@ -25,11 +25,13 @@ from soccermdp.domain.sim.match import (
     MatchConfig,
     MatchResult,
     MatchSink,
+    check_placement,
+    match_start,
     match_streams,
     run_match,
 )
 from soccermdp.domain.sim.noise import PROFILES, noise_profile
-from soccermdp.domain.sim.scenario import initial_state, parse_scenario, scenario_state
+from soccermdp.domain.sim.scenario import parse_scenario, scenario_state
 from soccermdp.domain.sim.spec import MAX_ROBOTS, SimSpec, sim_spec
 from soccermdp.domain.sim.types import Brain, RobotKey, Side
 from soccermdp.errors import InputError
@@ -97,6 +99,7 @@ def play(args: argparse.Namespace, resolve: Resolver | None = None) -> MatchResu
         raise InputError("--robots", f"must be between 1 and {MAX_ROBOTS}, got {args.robots}")
     if args.seed < 0:
         raise InputError("--seed", f"must be >= 0, got {args.seed}")
+    placement = check_placement(args.placement, "--placement")
     scenario = None
     if args.scenario is not None:
         try:
@@ -111,8 +114,10 @@ def play(args: argparse.Namespace, resolve: Resolver | None = None) -> MatchResu
         n = max(sizes) if sizes else None
     spec: SimSpec = sim_spec(p, n)
     home, away = resolve(args.home), resolve(args.away)
-    config = MatchConfig(spec, noise, duration, args.seed, preset_name=p.name)
+    config = MatchConfig(spec, noise, duration, args.seed, preset_name=p.name, placement=placement)
     if scenario is not None:
+        if placement > 0.0:
+            raise InputError("--placement", "places robots for the standard start; a --scenario fixes them")
         try:
             start = scenario_state(spec, scenario, duration)
         except InputError as exc:
@@ -122,7 +127,7 @@ def play(args: argparse.Namespace, resolve: Resolver | None = None) -> MatchResu
                 f"--scenario {args.scenario}: clock", "must be less than the half's playing time"
             )
     else:
-        start = initial_state(spec, duration)
+        start = match_start(config)
     sinks: list[MatchSink] = []
     if args.log is not None:
         from soccermdp.infra.matchlog import LogWriter
@@ -292,6 +297,13 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument("--field", default="spl2009", help="field preset (default spl2009)")
     p.add_argument("--robots", type=int, default=None, help="robots per team (default: the preset's)")
+    p.add_argument(
+        "--placement",
+        type=float,
+        default=0.0,
+        help="scatter (m) of where the referee puts the robots down at the start, drawn from the seed "
+        "(default 0; with perfect noise, what makes seeds play different matches)",
+    )
     p.add_argument("--scenario", default=None, help="start from this situation (JSON file)")
     p.add_argument("--log", default=None, help="write the match log here (gzip'd JSON lines)")
     p.add_argument("--json", action="store_true", help="print the result as one JSON object")

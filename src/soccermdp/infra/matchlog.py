@@ -75,6 +75,7 @@ def header_json(h: MatchHeader) -> dict[str, Any]:
             "decision_period": c.decision_period,
             "frame_period": c.frame_period,
             "physics_hz": spec.physics_hz,
+            **({"placement": c.placement} if c.placement > 0.0 else {}),
         },
         "field": {
             "length": spec.field.length,

@@ -82,6 +82,19 @@ def test_bad_configurations_name_the_option(
     assert err.value.key == key
 
 
+def test_placement_is_stored_replayed_and_absent_when_zero() -> None:
+    placed = MatchOptions(30.0, "perfect", "spl2009", None, 0.05)
+    cfg = TournamentConfig(("mdp", "chaser"), 2, 1, placed)
+    assert config_from_json(cfg.to_json()) == cfg
+    task = schedule(cfg)[0]
+    args = build_parser().parse_args(task.command().split()[1:])
+    assert args.placement == 0.05
+    # files written before the option existed hold no "placement": they still match a placement of 0
+    plain = TournamentConfig(("mdp", "chaser"), 2, 1, MatchOptions(30.0, "perfect", "spl2009"))
+    assert "placement" not in plain.to_json()["options"]
+    assert plain.fingerprint() != cfg.fingerprint()
+
+
 def test_configuration_round_trips_through_json() -> None:
     cfg = TournamentConfig(("a", "b", "c"), 7, 3, OPTS, versus="c")
     assert config_from_json(cfg.to_json()) == cfg

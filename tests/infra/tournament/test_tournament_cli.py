@@ -68,6 +68,8 @@ def tournament_error(capsys: pytest.CaptureFixture[str], *argv: str) -> str:
         (["--teams", "chaser,priority", "--field", "moon"], "unknown field preset"),
         (["--teams", "chaser,priority", "--duration", "-5"], "--duration"),
         (["--teams", "chaser,priority", "--robots", "0"], "--robots"),
+        (["--teams", "chaser,priority", "--placement", "-0.1"], "--placement"),
+        (["--teams", "chaser,priority", "--placement", "nan"], "--placement"),
         (["--teams", "chaser,priority", "--workers", "0"], "--workers"),
     ],
 )

@@ -13,7 +13,8 @@ watches:
 
 Randomness: one match seed gives, through ``numpy.random.SeedSequence``,
 independent streams for the engine (actuation), for every robot's
-perception, and for every robot's brain (see :func:`match_streams`).
+perception, and for every robot's brain (see :func:`match_streams`), and one
+for the robots' placement at the start (:func:`match_start`).
 """
 
 from __future__ import annotations
@@ -30,10 +31,21 @@ from soccermdp.domain.sim.engine import Engine
 from soccermdp.domain.sim.fastnew import maker
 from soccermdp.domain.sim.noise import NoiseProfile
 from soccermdp.domain.sim.perception import BallMemory, Perceiver
+from soccermdp.domain.sim.scenario import initial_state, placed
 from soccermdp.domain.sim.spec import MAX_DURATION, SimSpec
 from soccermdp.domain.sim.state import Event, SimState
 from soccermdp.domain.sim.types import Annotation, Brain, GamePhase, Perception, RobotCommand, RobotKey, Side
 from soccermdp.errors import InputError
+
+#: Largest placement scatter accepted (m): beyond it robots would start off their side lines.
+MAX_PLACEMENT = 0.5
+
+
+def check_placement(sd: float, key: str = "placement") -> float:
+    """``sd`` if it is a valid placement scatter (m), else an :class:`InputError` on ``key``."""
+    if not isinstance(sd, int | float) or not math.isfinite(sd) or not 0.0 <= sd <= MAX_PLACEMENT:
+        raise InputError(key, f"must be a number of metres in [0, {MAX_PLACEMENT:g}], got {sd!r}")
+    return float(sd)
 
 
 @dataclass(frozen=True, slots=True)
@@ -50,6 +62,8 @@ class MatchConfig:
     #: Sinks are asked to flush about this often (simulated seconds).
     flush_period: float = 1.0
     preset_name: str = "spl2009"
+    #: Scatter (m) of the referee's placement of the robots at INITIAL (see :func:`match_start`).
+    placement: float = 0.0
 
     def __post_init__(self) -> None:
         if not math.isfinite(self.duration) or not 0.0 < self.duration <= MAX_DURATION:
@@ -58,6 +72,7 @@ class MatchConfig:
             )
         if not isinstance(self.seed, int) or self.seed < 0:
             raise InputError("seed", f"must be an integer >= 0, got {self.seed!r}")
+        check_placement(self.placement)
         for name in ("decision_period", "frame_period", "flush_period"):
             v = getattr(self, name)
             if not math.isfinite(v) or v <= 0.0:
@@ -180,6 +195,27 @@ def match_streams(seed: int, robots: Sequence[RobotKey]) -> MatchStreams:
         {k: np.random.default_rng(s) for k, s in zip(robots, per_kids, strict=True)},
         {k: np.random.default_rng(s) for k, s in zip(robots, br_kids, strict=True)},
     )
+
+
+def placement_rng(seed: int) -> np.random.Generator:
+    """The stream of the robots' placement: child 3 of the match's ``SeedSequence``.
+
+    :func:`match_streams` uses children 0 to 2, which spawning a fourth leaves unchanged.
+    """
+    return np.random.default_rng(np.random.SeedSequence(seed).spawn(4)[3])
+
+
+def match_start(config: MatchConfig) -> SimState:
+    """A whole match's start: INITIAL, robots on their side lines as the referee placed them.
+
+    With perfect noise a match is a deterministic function of where it starts, so without
+    ``config.placement`` every seed plays the same match; a few centimetres of placement
+    make the seeds play different matches, as two real kick-offs never start alike.
+    """
+    start = initial_state(config.spec, config.duration)
+    if config.placement > 0.0:
+        start = placed(start, config.placement, placement_rng(config.seed))
+    return start
 
 
 #: Longest think delay charged (s): a brain that hangs longer is simply absent meanwhile.

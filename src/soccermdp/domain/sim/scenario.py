@@ -16,10 +16,12 @@ poses; ``phase`` defaults to ``playing``.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
-from soccermdp.domain.frame import Pose
+import numpy as np
+
+from soccermdp.domain.frame import Pose, wrap_angle
 from soccermdp.domain.sim import referee as rules
 from soccermdp.domain.sim.engine import to_world_pose
 from soccermdp.domain.sim.spec import MAX_ROBOTS, SimSpec
@@ -159,6 +161,26 @@ def initial_state(spec: SimSpec, duration: float, kickoff: Side = Side.HOME) -> 
         *_robots(Side.AWAY, _standard(spec, Side.AWAY, 1, kickoff, True)),
     ]
     return SimState(0, 0.0, game, BallState(), tuple(robots))
+
+
+#: Heading scatter (rad) per metre of placement scatter: 5 cm of placement, about 6 degrees.
+PLACEMENT_TURN_PER_M = 2.0
+
+
+def placed(state: SimState, sd: float, rng: np.random.Generator) -> SimState:
+    """``state`` with every robot put down by hand: x, y += N(0, sd), heading += N(0, 2 sd / m).
+
+    Three draws per robot in the state's robot order; ``sd = 0`` returns ``state`` itself.
+    """
+    if sd <= 0.0:
+        return state
+    z = rng.standard_normal((len(state.robots), 3))
+    turn = PLACEMENT_TURN_PER_M * sd
+    robots = tuple(
+        replace(r, x=r.x + sd * dx, y=r.y + sd * dy, theta=wrap_angle(r.theta + turn * dt))
+        for r, (dx, dy, dt) in zip(state.robots, z.tolist(), strict=True)
+    )
+    return replace(state, robots=robots)
 
 
 def scenario_state(spec: SimSpec, scenario: Scenario, duration: float) -> SimState:

@@ -18,9 +18,15 @@ from dataclasses import dataclass
 
 from soccermdp import __version__
 from soccermdp.domain.config import preset
-from soccermdp.domain.sim.match import LocalBrains, MatchConfig, match_streams, run_match
+from soccermdp.domain.sim.match import (
+    LocalBrains,
+    MatchConfig,
+    check_placement,
+    match_start,
+    match_streams,
+    run_match,
+)
 from soccermdp.domain.sim.noise import noise_profile
-from soccermdp.domain.sim.scenario import initial_state
 from soccermdp.domain.sim.spec import MAX_DURATION, MAX_ROBOTS, sim_spec
 from soccermdp.domain.sim.types import Brain, RobotKey, Side
 from soccermdp.domain.stats import MatchStats, StatsSink
@@ -73,8 +79,9 @@ def check_options(options: MatchOptions) -> None:
         raise InputError("--duration", f"must be a number of seconds in (0, {MAX_DURATION:g}], got {d!r}")
     if options.robots is not None and not 1 <= options.robots <= MAX_ROBOTS:
         raise InputError("--robots", f"must be between 1 and {MAX_ROBOTS}, got {options.robots}")
+    check_placement(options.placement, "--placement")
     spec = sim_spec(p, options.robots)
-    MatchConfig(spec, noise_profile(options.noise), d, 0, preset_name=p.name)
+    MatchConfig(spec, noise_profile(options.noise), d, 0, preset_name=p.name, placement=options.placement)
 
 
 def play(task: MatchTask) -> MatchRecord:
@@ -85,8 +92,8 @@ def play(task: MatchTask) -> MatchRecord:
     noise = noise_profile(o.noise, "--noise")
     spec = sim_spec(p, o.robots)
     home, away = registry_resolve(task.home), registry_resolve(task.away)
-    config = MatchConfig(spec, noise, o.duration, task.seed, preset_name=p.name)
-    start = initial_state(spec, o.duration)
+    config = MatchConfig(spec, noise, o.duration, task.seed, preset_name=p.name, placement=o.placement)
+    start = match_start(config)
     keys = tuple(r.key for r in start.robots)
     streams = match_streams(task.seed, keys)
     brains: dict[RobotKey, Brain] = {}

@@ -38,7 +38,7 @@ def _teams(text: str | None) -> tuple[str, ...]:
 
 
 def config_from_args(args: argparse.Namespace) -> TournamentConfig:
-    options = MatchOptions(float(args.duration), args.noise, args.field, args.robots)
+    options = MatchOptions(float(args.duration), args.noise, args.field, args.robots, args.placement)
     return TournamentConfig(_teams(args.teams), args.matches, args.seed, options, args.versus)
 
 
@@ -106,6 +106,12 @@ def add_parser(sub: Any) -> None:
         "--noise", default="perfect", help=f"noise profile: {', '.join(PROFILES)} (default perfect)"
     )
     p.add_argument("--field", default="spl2009", help="field preset (default spl2009)")
+    p.add_argument(
+        "--placement",
+        type=float,
+        default=0.0,
+        help="robots' placement scatter at the start, m (default 0; see soccermdp match --help)",
+    )
     p.add_argument("--robots", type=int, default=None, help="robots per team (default: the preset's)")
     p.add_argument("--workers", type=int, default=None, help="local worker processes (default: CPU count)")
     p.add_argument("--scheduler", default=None, help="run on the Dask cluster at tcp://HOST:PORT instead")

@@ -32,16 +32,25 @@ class MatchOptions:
     field: str = "spl2009"
     #: Robots per team; None: the field preset's number.
     robots: int | None = None
+    #: The robots' placement scatter at the start (m), ``soccermdp match --placement``.
+    placement: float = 0.0
 
     def argv(self) -> list[str]:
         """These options as ``soccermdp match`` arguments."""
         out = ["--duration", f"{self.duration:g}", "--noise", self.noise, "--field", self.field]
         if self.robots is not None:
             out += ["--robots", str(self.robots)]
+        if self.placement > 0.0:
+            out += ["--placement", repr(self.placement)]
         return out
 
     def to_json(self) -> dict[str, Any]:
-        return {"duration": self.duration, "noise": self.noise, "field": self.field, "robots": self.robots}
+        """As stored; ``placement`` only when set, so files made before it existed still match."""
+        out: dict[str, Any] = {"duration": self.duration, "noise": self.noise, "field": self.field}
+        out["robots"] = self.robots
+        if self.placement > 0.0:
+            out["placement"] = self.placement
+        return out
 
 
 @dataclass(frozen=True, slots=True)
@@ -155,7 +164,7 @@ def config_from_json(obj: Any) -> TournamentConfig:
     o = obj["options"]
     robots = o["robots"]
     options = MatchOptions(float(o["duration"]), str(o["noise"]), str(o["field"]),
-                           None if robots is None else int(robots))
+                           None if robots is None else int(robots), float(o.get("placement", 0.0)))
     versus = obj["versus"]
     return TournamentConfig(
         tuple(str(t) for t in obj["teams"]), int(obj["matches"]), int(obj["seed"]), options,

@@ -149,6 +149,7 @@ def _markdown(rep: Report) -> str:
         f"- matches: {n} of {rep.expected} recorded ({cfg.matches} per pairing)"
         + ("" if n == rep.expected else " — **incomplete**: rerun the tournament command to finish"),
         f"- match options: duration {o.duration:g} s, noise {o.noise}, field {o.field}"
+        + (f", placement {o.placement:g} m" if o.placement > 0.0 else "")
         + (f", robots {o.robots}" if o.robots is not None else ""),
         f"- tournament seed: {cfg.seed}; report bootstrap seed {rep.settings.seed}, "
         f"{rep.settings.resamples} resamples",
