@@ -76,3 +76,31 @@ def test_report_command_and_its_mistakes(tmp_path: Path, capsys: pytest.CaptureF
         assert err.startswith("soccermdp report: error: ")
         assert msg in err
         assert err.count("\n") == 1
+
+
+def test_copies_of_one_match_are_flagged_and_distinct_matches_are_not(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    cfg = config(teams=("chaser", "priority"), matches=10)
+
+    def record(db: Path, distinct: bool) -> None:
+        store = ResultsStore.open(db, cfg)
+        for t in schedule(cfg):
+            home_wins = t.home == "chaser"
+            stats = MatchStats(TeamStats(2 * home_wins, 3, 8, 1, 0.5), TeamStats(1, 2, 8, 1, 0.5), 100)
+            sim_time = 400.0 + (t.index if distinct else 0.0)  # deterministic play: the same length
+            store.add(MatchRecord(t, (2 * home_wins, 1), sim_time, stats, "0.1.0", 1.0, "h:1"))
+        store.close()
+
+    settings = ReportSettings(seed=0, resamples=200, rating_resamples=20)
+    record(tmp_path / "copies.db", distinct=False)
+    rep = write_report(tmp_path / "copies.db", tmp_path / "c", settings)
+    assert rep.repeated == (("chaser", "priority", 10, 2),)
+    assert "**Repeated matches.**" in (tmp_path / "c" / "summary.md").read_text()
+    record(tmp_path / "distinct.db", distinct=True)
+    rep = write_report(tmp_path / "distinct.db", tmp_path / "d", settings)
+    assert rep.repeated == ()
+    assert "Repeated" not in (tmp_path / "d" / "summary.md").read_text()
+    code = main(["report", str(tmp_path / "copies.db"), "-o", str(tmp_path / "c2")])
+    assert code == 0
+    assert "10 matches but only 2 distinct" in capsys.readouterr().err

@@ -76,6 +76,12 @@ def cmd_report(args: argparse.Namespace) -> int:
             f"report: {len(rep.tournament.matches)} matches, {len(rep.pairings)} pairings; "
             f"top rating {best.team} {best.rating:+.0f}; wrote {os.path.join(args.out_dir, 'summary.md')}"
         )
+    for a, b, n, k in rep.repeated:
+        print(
+            f"report: warning: {a} vs {b}: {n} matches but only {k} distinct (the others are copies; "
+            "perfect noise needs --placement): its interval means nothing",
+            file=sys.stderr,
+        )
     return 0
 
 

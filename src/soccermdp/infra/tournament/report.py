@@ -26,7 +26,7 @@ from soccermdp.domain.stats import (
 )
 from soccermdp.errors import InputError
 from soccermdp.infra.tournament.plan import schedule
-from soccermdp.infra.tournament.store import StoredTournament, read_results
+from soccermdp.infra.tournament.store import StoredMatch, StoredTournament, read_results
 
 
 @dataclass(frozen=True, slots=True)
@@ -58,6 +58,8 @@ class Report:
     ratings: tuple[Rating, ...]
     teams: tuple[TeamLine, ...]
     settings: ReportSettings
+    #: (a, b, matches, distinct) for every pairing some of whose matches are exact copies.
+    repeated: tuple[tuple[str, str, int, int], ...] = ()
 
 
 def build_report(results: StoredTournament, settings: ReportSettings) -> Report:
@@ -72,10 +74,14 @@ def build_report(results: StoredTournament, settings: ReportSettings) -> Report:
     rng = np.random.default_rng(np.random.SeedSequence(settings.seed))
     games = [Game(m.task.home, m.task.away, m.score[0], m.score[1]) for m in results.matches]
     summaries: list[PairingSummary] = []
+    repeated: list[tuple[str, str, int, int]] = []
     for a, b in cfg.pairings():
         pg = [g for g in games if {g.home, g.away} == {a, b}]
         if pg:
             summaries.append(pairing_summary(a, b, pg, rng, settings.level, settings.resamples))
+            distinct = len({_outcome(m) for m in results.matches if {m.task.home, m.task.away} == {a, b}})
+            if distinct < len(pg):
+                repeated.append((a, b, len(pg), distinct))
     ratings = ratings_with_intervals(cfg.teams, games, rng, settings.level, settings.rating_resamples)
     lines: list[TeamLine] = []
     for t in cfg.teams:
@@ -90,7 +96,14 @@ def build_report(results: StoredTournament, settings: ReportSettings) -> Report:
             lines.append(
                 TeamLine(t, len(own), s["goals"], s["shots"], s["kicks"], s["passes"], s["possession"])
             )
-    return Report(results, len(schedule(cfg)), tuple(summaries), tuple(ratings), tuple(lines), settings)
+    return Report(
+        results, len(schedule(cfg)), tuple(summaries), tuple(ratings), tuple(lines), settings, tuple(repeated)
+    )
+
+
+def _outcome(m: StoredMatch) -> str:
+    """Everything recorded of a match's play: two matches with the same are the same match."""
+    return repr((m.task.home, m.task.away, m.score, m.stats, m.sim_time))
 
 
 def _plot_pairings(rep: Report, path: Path) -> None:
@@ -169,6 +182,15 @@ def _markdown(rep: Report) -> str:
             f"| {p.a} vs {p.b} | {p.matches} | {p.wins} | {p.draws} | {p.losses} | {p.goals_for} | "
             f"{p.goals_against} | {ci.estimate:+.2f} | [{ci.low:+.2f}, {ci.high:+.2f}] |"
         )
+    if rep.repeated:
+        out += [
+            "",
+            "**Repeated matches.** Some matches are exact copies of others (same score, statistics and "
+            "length), e.g. deterministic teams under `perfect` noise without `--placement`: the interval "
+            "then counts copies as independent matches and means nothing.",
+            "",
+        ]
+        out += [f"- {a} vs {b}: {n} matches, {k} distinct" for a, b, n, k in rep.repeated]
     out += [
         "",
         "![goal difference](goal_difference.png)",
