@@ -8,7 +8,7 @@ team touched the ball next (kept) or scored before anyone else struck it, the me
 kicker's annotation gave its chosen kick, and the approach time: from the kicker first coming
 within 0.35 m of the ball to its strike (time spent lining up), and the shots: strikes whose
 chosen ideal target lies in the attacked goal (the kicker's annotation), with the share of
-them that scored.
+them that scored (with its 95 % Wilson interval).
 """
 
 from __future__ import annotations
@@ -116,9 +116,22 @@ def study(paths: list[str]) -> dict[str, dict[str, float]]:
             "q": statistics.fmean(a["q"]) if a["q"] else math.nan,
             "shots": float(len(a["shot_scored"])),
             "conversion": statistics.fmean(a["shot_scored"]) if a["shot_scored"] else math.nan,
+            "conversion_low": wilson(a["shot_scored"])[0],
+            "conversion_high": wilson(a["shot_scored"])[1],
             "approach": statistics.median(a["approach"]) if a["approach"] else math.nan,
         }
     return out
+
+
+def wilson(outcomes: list[float], z: float = 1.959964) -> tuple[float, float]:
+    """95 % Wilson score interval of a share from 0/1 outcomes (nan, nan when there are none)."""
+    n = len(outcomes)
+    if n == 0:
+        return math.nan, math.nan
+    p = sum(outcomes) / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return max(0.0, centre - half), min(1.0, centre + half)
 
 
 def main(argv: list[str]) -> int:
@@ -128,14 +141,15 @@ def main(argv: list[str]) -> int:
     res = study(argv)
     print(f"{len(argv)} logs")
     print(
-        "| team | strikes | misses | strikes/min | kept | scored | shots aimed at goal | shots scored "
-        "| mean chosen Q | median approach (s) |"
+        "| team | strikes | misses | strikes/min | kept | scored | shots aimed at goal "
+        "| shots scored [95 % CI] | mean chosen Q | median approach (s) |"
     )
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for name, r in sorted(res.items()):
         print(
             f"| {name} | {r['strikes']:.0f} | {r['misses']:.0f} | {r['per_min']:.2f} | {r['kept']:.0%} | "
-            f"{r['scored']:.0%} | {r['shots']:.0f} | {r['conversion']:.0%} | {r['q']:+.2f} | "
+            f"{r['scored']:.0%} | {r['shots']:.0f} | {r['conversion']:.0%} "
+            f"[{r['conversion_low']:.0%}, {r['conversion_high']:.0%}] | {r['q']:+.2f} | "
             f"{r['approach']:.1f} |"
         )
     return 0
