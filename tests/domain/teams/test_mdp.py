@@ -14,7 +14,7 @@ from soccermdp.domain.sim.types import BodySpec, Perception
 from soccermdp.domain.situation import RobotState, Situation
 from soccermdp.domain.skills.kick import kick_pose
 from soccermdp.domain.skills.motion import to_world
-from soccermdp.domain.teams.mdp import COMMIT_Q, MdpBrain, make_mdp
+from soccermdp.domain.teams.mdp import COMMIT_Q, MdpBrain, MdpVariant, make_mdp
 from tests.domain.skills.kinematic import Body, perception
 
 PRESET = PRESETS["spl2009"]
@@ -183,3 +183,62 @@ def test_lone_goalie_acts_as_before() -> None:
         cmd, ann = make_mdp(1, PRESET, np.random.default_rng(0)).think(_view(own, 1, ball))
         ref_cmd, ref = _AlwaysDeciding(1, PRESET, np.random.default_rng(0), SPEC).think(_view(own, 1, ball))
         assert (cmd, ann) == (ref_cmd, ref)
+
+
+def _brain(variant: MdpVariant) -> MdpBrain:
+    brain = MdpBrain(2, PRESET, np.random.default_rng(0), SPEC)
+    brain.variant = variant
+    return brain
+
+
+def test_commitment_keeps_the_kick_through_a_jittered_world_while_q_is_close() -> None:
+    """Perception noise moves the robots a little every cycle: a committed kicker keeps its kick.
+
+    The second world is the first with the own robots shifted a few cm (as a noisy world model
+    shows them); where that makes the core's best kick another one, the default commitment
+    (COMMIT_Q) switches when the kept kick falls more than COMMIT_Q behind, a wide one keeps it.
+    """
+    rng = np.random.default_rng(4)
+    ball = Point(-1.0, 0.5)  # in our half: several kicks of nearly equal value
+    own = {**OWN, 2: Pose(-1.3, 0.3, 0.0)}
+    switched = kept = 0
+    for _ in range(60):
+        jittered = {
+            n: Pose(p.x + rng.normal(0, 0.1), p.y + rng.normal(0, 0.1), p.theta) for n, p in own.items()
+        }
+        first, second = _decide(own, ball).kicks, _decide(jittered, ball).kicks
+        gap = second.q_us[second.best] - second.q_us[first.best]
+        if first.best == second.best:
+            continue
+        for commit_q in (COMMIT_Q, 0.5):
+            brain = _brain(MdpVariant(commit_q=commit_q))
+            _, a = brain.think(_view(own, 2, ball))
+            _, b = brain.think(_view(jittered, 2, ball))
+            assert a.chosen_kick is not None
+            assert b.chosen_kick is not None
+            same = b.chosen_kick.target == a.chosen_kick.target
+            assert same == (gap <= commit_q), (commit_q, gap)
+            if commit_q == 0.5:
+                kept += same
+            else:
+                switched += not same
+    assert switched > 0  # the jitter did make the default kicker change its mind
+    assert kept > switched // 2  # and the wide commitment kept the kick in most of those worlds
+
+
+def test_commitment_ends_when_the_ball_moved() -> None:
+    own = {**OWN, 2: Pose(-1.3, 0.3, 0.0)}
+    here, there = Point(-1.0, 0.5), Point(0.2, 0.1)  # 1.3 m apart, different best kicks
+    assert _decide(own, here).kicks.best != _decide(own, there).kicks.best
+    brain = _brain(MdpVariant(commit_q=2.0, commit_ball=0.3))  # Q spans [-1, 1]: any kick is close enough
+    _, first = brain.think(_view(own, 2, here))
+    _, later = brain.think(_view(own, 2, there))
+    assert first.chosen_kick is not None
+    assert later.chosen_kick is not None
+    assert first.chosen_kick.target == _decide(own, here).kicks.best_kick.target
+    assert later.chosen_kick.target == _decide(own, there).kicks.best_kick.target
+    wide = _brain(MdpVariant(commit_q=2.0, commit_ball=5.0))  # the ball never "moved": kept
+    _, first = wide.think(_view(own, 2, here))
+    _, later = wide.think(_view(own, 2, there))
+    assert later.chosen_kick is not None
+    assert later.chosen_kick.target != _decide(own, there).kicks.best_kick.target

@@ -13,7 +13,7 @@ from soccermdp.domain.frame import Point
 from soccermdp.domain.kicking import evaluate_kicks
 from soccermdp.domain.positioning import position
 from soccermdp.domain.situation import RobotState, Situation
-from soccermdp.domain.teams.mdp import MdpBrain
+from soccermdp.domain.teams.mdp import COMMIT_BALL, COMMIT_Q, MdpBrain
 from soccermdp.domain.teams.priority import formation_target
 from soccermdp.domain.teams.registry import get_team
 from soccermdp.errors import InputError
@@ -78,6 +78,16 @@ def test_sweep_variant_decides_with_its_parameters() -> None:
     assert brain.last_decision.value.grid.shape == (24, 16)
 
 
+def test_commitment_keys_set_the_kicker_not_the_decision_core() -> None:
+    brain = get_team("mdp@commit_q=0.1,commit_ball=0.5,gamma=0.8").make(2, PRESET, np.random.default_rng(0))
+    assert isinstance(brain, MdpBrain)
+    assert (brain.variant.commit_q, brain.variant.commit_ball) == (0.1, 0.5)
+    assert brain.preset.decision == dataclasses.replace(PRESET.decision, gamma=0.8)
+    plain = get_team("mdp").make(2, PRESET, np.random.default_rng(0))
+    assert isinstance(plain, MdpBrain)
+    assert (plain.variant.commit_q, plain.variant.commit_ball) == (COMMIT_Q, COMMIT_BALL)
+
+
 @pytest.mark.parametrize(
     ("name", "key_word"),
     [
@@ -85,6 +95,8 @@ def test_sweep_variant_decides_with_its_parameters() -> None:
         ("mdp@gamma=x", "number"),
         ("mdp@speed=1", "key"),
         ("chaser@gamma=0.8", "mdp@"),
+        ("mdp@commit_q=-0.1", "commit_q"),
+        ("mdp@commit_ball=nan", "commit_ball"),
     ],
 )
 def test_bad_sweep_variants_are_input_errors(name: str, key_word: str) -> None:

@@ -96,6 +96,10 @@ class MdpVariant:
     positioning: str = "eq19"
     #: "mdp": the kicking decision; "chaser": shoot at the goal centre with the longest kick.
     kicking: str = "mdp"
+    #: The kicker keeps its chosen kick while its Q is within this of the best one ...
+    commit_q: float = COMMIT_Q
+    #: ... and the ball has moved less than this (m) since it was chosen.
+    commit_ball: float = COMMIT_BALL
 
 
 class MdpBrain(TeamBrain):
@@ -173,7 +177,8 @@ class MdpBrain(TeamBrain):
         ev = d.kicks
         if self._commit is not None:
             k, at = self._commit
-            if at.distance_to(ev.ball) < COMMIT_BALL and ev.q_us[k] >= ev.q_us[ev.best] - COMMIT_Q:
+            v = self.variant
+            if at.distance_to(ev.ball) < v.commit_ball and ev.q_us[k] >= ev.q_us[ev.best] - v.commit_q:
                 return k
         self._commit = (ev.best, ev.ball)
         return ev.best

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -101,7 +102,10 @@ _TEAMS: tuple[TeamSpec, ...] = (
 )
 
 #: Decision parameters a sweep variant ``mdp@gamma=0.8,cell=0.25`` may set.
-SWEEP_KEYS = ("gamma", "cell", "min_reach", "kick_angle_sd", "kick_distance_sd", "block_radius")
+DECISION_KEYS = ("gamma", "cell", "min_reach", "kick_angle_sd", "kick_distance_sd", "block_radius")
+#: The kicker's commitment (:class:`MdpVariant`), settable the same way.
+BRAIN_KEYS = ("commit_q", "commit_ball")
+SWEEP_KEYS = DECISION_KEYS + BRAIN_KEYS
 
 
 def _sweep(name: str) -> TeamSpec:
@@ -110,6 +114,7 @@ def _sweep(name: str) -> TeamSpec:
     if base != "mdp" or not spec:
         raise InputError("team", f"unknown team {name!r}: parameter variants are mdp@key=value,...")
     overrides: dict[str, float | bool] = {}
+    brain: dict[str, float] = {}
     for item in spec.split(","):
         key, eq, raw = item.partition("=")
         if key not in SWEEP_KEYS or not eq:
@@ -117,13 +122,20 @@ def _sweep(name: str) -> TeamSpec:
                 "team", f"{name!r}: {item!r} is not key=value with key one of {', '.join(SWEEP_KEYS)}"
             )
         try:
-            overrides[key] = float(raw)
+            value = float(raw)
         except ValueError:
             raise InputError("team", f"{name!r}: {raw!r} is not a number") from None
+        if key in BRAIN_KEYS:
+            if not math.isfinite(value) or value < 0.0:
+                raise InputError("team", f"{name!r}: {key} must be a finite number >= 0, got {raw!r}")
+            brain[key] = value
+        else:
+            overrides[key] = value
     from soccermdp.domain.config import DecisionParams
 
     DecisionParams(**overrides)  # type: ignore[arg-type]  # validate now: a bad value names its key
-    return TeamSpec(name, f"sweep: mdp deciding with {spec}", mdp_variant(MdpVariant(), overrides))
+    variant = MdpVariant(**brain)  # type: ignore[arg-type]
+    return TeamSpec(name, f"sweep: mdp deciding with {spec}", mdp_variant(variant, overrides))
 
 
 def list_teams() -> list[TeamSpec]:
