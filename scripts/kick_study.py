@@ -8,7 +8,8 @@ team touched the ball next (kept) or scored before anyone else struck it, the me
 kicker's annotation gave its chosen kick, and the approach time: from the kicker first coming
 within 0.35 m of the ball to its strike (time spent lining up), and the shots: strikes whose
 chosen ideal target lies in the attacked goal (the kicker's annotation), with the share of
-them that scored (with its 95 % Wilson interval).
+them that scored (with its 95 % Wilson interval); changes of mind: how often a kicker's chosen
+kick turned by more than 20 degrees from one decision to the next (per strike).
 """
 
 from __future__ import annotations
@@ -20,6 +21,9 @@ import statistics
 import sys
 from collections import defaultdict
 from typing import Any
+
+#: A new chosen kick direction this far (rad) from the last one is a change of mind.
+CHANGE = math.radians(20.0)
 
 
 def _load(path: str) -> list[dict[str, Any]]:
@@ -42,6 +46,7 @@ def study(paths: list[str]) -> dict[str, dict[str, float]]:
         hl, hg = head["field"]["length"] / 2, head["field"]["goal_width"] / 2
         shot_at: list[bool] = []
         near_since: dict[tuple[str, int], float | None] = defaultdict(lambda: None)
+        aim: dict[tuple[str, int], float] = {}  # direction of the kicker's chosen kick, from the ball
         ball = (0.0, 0.0)
         robots: list[list[float]] = []
         keys = [tuple(k) for k in head["robots"]]
@@ -59,6 +64,12 @@ def study(paths: list[str]) -> dict[str, dict[str, float]]:
                     if d.get("role") == "K" and "kick" in d:
                         last_q[key] = d["kick"][2]
                         last_target[key] = (d["kick"][0], d["kick"][1])
+                        ang = math.atan2(d["kick"][1] - ball[1], d["kick"][0] - ball[0])
+                        if key in aim and abs(math.remainder(ang - aim[key], math.tau)) > CHANGE:
+                            acc[team[key[0]]]["changes"].append(1.0)
+                        aim[key] = ang
+                    else:
+                        aim.pop(key, None)
                     i = keys.index(key)
                     if robots and d.get("role") == "K":
                         x, y = robots[i][0], robots[i][1]
@@ -75,6 +86,7 @@ def study(paths: list[str]) -> dict[str, dict[str, float]]:
                     acc[team[r["side"]]]["miss"].append(1.0)
                     continue
                 strikes.append((r["t"], r["side"], r["number"]))
+                aim.pop(key, None)
                 # the goal attacked lies at x = sign L / 2
                 sign = 1.0 if (r["side"] == "home") == (half == 1) else -1.0
                 tx, ty = last_target.get(key, (r["x"], r["y"]))
@@ -119,6 +131,7 @@ def study(paths: list[str]) -> dict[str, dict[str, float]]:
             "conversion_low": wilson(a["shot_scored"])[0],
             "conversion_high": wilson(a["shot_scored"])[1],
             "approach": statistics.median(a["approach"]) if a["approach"] else math.nan,
+            "changes": len(a["changes"]) / n if n else math.nan,
         }
     return out
 
@@ -142,15 +155,15 @@ def main(argv: list[str]) -> int:
     print(f"{len(argv)} logs")
     print(
         "| team | strikes | misses | strikes/min | kept | scored | shots aimed at goal "
-        "| shots scored [95 % CI] | mean chosen Q | median approach (s) |"
+        "| shots scored [95 % CI] | mean chosen Q | median approach (s) | changes of mind per strike |"
     )
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for name, r in sorted(res.items()):
         print(
             f"| {name} | {r['strikes']:.0f} | {r['misses']:.0f} | {r['per_min']:.2f} | {r['kept']:.0%} | "
             f"{r['scored']:.0%} | {r['shots']:.0f} | {r['conversion']:.0%} "
             f"[{r['conversion_low']:.0%}, {r['conversion_high']:.0%}] | {r['q']:+.2f} | "
-            f"{r['approach']:.1f} |"
+            f"{r['approach']:.1f} | {r['changes']:.1f} |"
         )
     return 0
 

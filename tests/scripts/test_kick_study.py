@@ -66,6 +66,8 @@ def test_a_shot_that_scores_and_a_pass_that_is_lost(tmp_path: Path) -> None:
     }
     rows: list[dict[str, Any]] = [head, *[frame] * 600]  # one minute of play at 10 frames a second
     # home aims at (4, 0), through the goal mouth at x = 3, and scores
+    # first it meant to pass up the field (a change of mind of 34 degrees), then 10 degrees off
+    rows += [_decision(9.8, "home", (3.0, 2.0), 0.5), _decision(9.9, "home", (4.0, 0.5), 0.8)]
     rows += [_decision(10.0, "home", (4.0, 0.0), 0.9), _strike(10.1, "home", 1.0, 0.0)]
     rows.append({"type": "event", "kind": "goal", "t": 12.0, "side": "home"})
     # away passes sideways (not at a goal); home strikes next: the pass is lost
@@ -79,3 +81,4 @@ def test_a_shot_that_scores_and_a_pass_that_is_lost(tmp_path: Path) -> None:
     assert math.isnan(b["conversion"])
     assert a["per_min"] == pytest.approx(2.0)
     assert a["q"] == pytest.approx((0.9 + 0.2) / 2)
+    assert a["changes"] == pytest.approx(1 / 2)  # one change of mind, two strikes

@@ -73,7 +73,7 @@ _TEAMS: tuple[TeamSpec, ...] = (
     TeamSpec(
         "mdp-blocking",
         f"mdp-robust whose kicks can also be blocked: a robot within {BLOCK_RADIUS:g} m of a kick's"
-        " path stops it (docs/model.md): our improvement",
+        " path stops it (docs/model.md); tried and rejected: it stops shooting (docs/results.md)",
         mdp_variant(
             MdpVariant(),
             {
