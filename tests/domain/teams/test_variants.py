@@ -13,9 +13,9 @@ from soccermdp.domain.frame import Point
 from soccermdp.domain.kicking import evaluate_kicks
 from soccermdp.domain.positioning import position
 from soccermdp.domain.situation import RobotState, Situation
-from soccermdp.domain.teams.mdp import COMMIT_BALL, COMMIT_Q, MdpBrain
+from soccermdp.domain.teams.mdp import COMMIT_BALL, COMMIT_Q, MdpBrain, MdpVariant
 from soccermdp.domain.teams.priority import formation_target
-from soccermdp.domain.teams.registry import get_team
+from soccermdp.domain.teams.registry import COMMITTED_Q, get_team
 from soccermdp.errors import InputError
 from tests.domain.teams.test_mdp import BALL, OPP, OWN, PRESET, _view
 
@@ -76,6 +76,13 @@ def test_sweep_variant_decides_with_its_parameters() -> None:
     brain.think(_view(OWN, 2, BALL))
     assert brain.last_decision is not None
     assert brain.last_decision.value.grid.shape == (24, 16)
+
+
+def test_mdp_committed_is_mdp_with_the_registered_commitment() -> None:
+    brain = get_team("mdp-committed").make(2, PRESET, np.random.default_rng(0))
+    assert isinstance(brain, MdpBrain)
+    assert brain.variant == MdpVariant(commit_q=COMMITTED_Q)
+    assert brain.preset == PRESET
 
 
 def test_commitment_keys_set_the_kicker_not_the_decision_core() -> None:

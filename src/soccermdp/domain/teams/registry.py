@@ -41,6 +41,10 @@ ROBUST_KICK_DISTANCE_SD = 0.1
 #: radius (0.15 m) plus what a robot reaches while the ball passes it.
 BLOCK_RADIUS = 0.4
 
+#: The commitment of ``mdp-committed``: the middle of the plateau 0.1-0.5 that 40-match
+#: explorations against mdp-chaserkick found (docs/results.md); mdp keeps COMMIT_Q = 0.02.
+COMMITTED_Q = 0.2
+
 _TEAMS: tuple[TeamSpec, ...] = (
     TeamSpec(
         "mdp", "the paper's integrated MDP framework: decision core for kick, roles and positioning", make_mdp
@@ -82,6 +86,12 @@ _TEAMS: tuple[TeamSpec, ...] = (
                 "block_radius": BLOCK_RADIUS,
             },
         ),
+    ),
+    TeamSpec(
+        "mdp-committed",
+        f"mdp whose kicker keeps its chosen kick while it is within {COMMITTED_Q:g} of the best"
+        " (instead of 0.02): fewer changes of mind under noisy perception (docs/results.md)",
+        mdp_variant(MdpVariant(commit_q=COMMITTED_Q)),
     ),
     # ablations of the paper's framework (docs/teams.md)
     TeamSpec(
