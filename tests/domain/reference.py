@@ -536,3 +536,24 @@ def decide(
                     math.hypot(k.x - z[0], k.y - z[1]), nearest(opp_xy, *z), speed_r, speed_k, min_reach
                 )
     return Decision(g, v, z, kicks, pick(kicks, True), pick(kicks, False), by_id, kicker, p_now, reach)
+
+
+# ------------------------------------------------------------------- lining up (beyond MODEL.md)
+
+
+def aligned_q(
+    q_us: float, kick_angle: float, ball: XY, kicker: XY, t_opp: float, align_time: float, v_theirs: float
+) -> float:
+    """docs/model.md "Lining up costs time": our kick's Q when the kicker must first walk round.
+
+    turn = the kick direction's angle from the kicker's line to the ball, in [0, pi];
+    tau = align_time * turn; we keep the ball with t_opp / (t_opp + tau) (1 when tau = 0),
+    otherwise the opponents play it where it lies (V(ball, 1) = ``v_theirs``).
+    """
+    facing = math.atan2(ball[1] - kicker[1], ball[0] - kicker[0])
+    turn = abs(math.atan2(math.sin(kick_angle - facing), math.cos(kick_angle - facing)))
+    tau = align_time * turn
+    if align_time <= 0.0 or math.isinf(t_opp) or tau == 0.0:
+        return q_us
+    keep = t_opp / (t_opp + tau)
+    return keep * q_us + (1.0 - keep) * v_theirs

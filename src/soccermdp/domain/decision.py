@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 from soccermdp.domain import kernels, mdp
 from soccermdp.domain.grid import grid_for
-from soccermdp.domain.kicking import KickEvaluation, evaluate_kicks
+from soccermdp.domain.kicking import KickEvaluation, aligned, evaluate_kicks
 from soccermdp.domain.mdp import BallControlValue
 from soccermdp.domain.positioning import PositioningChoice, position_in_team, reach
 from soccermdp.domain.roles import Roles, assign_roles
@@ -42,6 +42,9 @@ def decide(situation: Situation, start: BallControlValue | None = None) -> Decis
     roles = assign_roles(situation.own, ball)
     d_opp = float(kernels.nearest(opp_xy, ball.x, ball.y))
     p_now, _ = kernels.split(kernels.nearest(own_xy, ball.x, ball.y), d_opp)
+    if params.align_time > 0.0 and roles.kicker is not None:  # our kicks as our kicker can take them
+        at = roles.kicker.pose.point
+        kicks = aligned(kicks, value, at, d_opp / situation.robot_speed, params.align_time)
     positioning: dict[int, PositioningChoice] = {}
     if roles.kicker is not None and roles.positioning:
         kicker = roles.kicker

@@ -9,7 +9,7 @@ of the ideal target (MODEL.md, "The kicking decision").
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from enum import IntEnum
 from functools import lru_cache
 
@@ -107,6 +107,34 @@ def _kick_set_of(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
     out = kick_set(params)
     _last_set = (params, out)
     return out
+
+
+def aligned(
+    ev: KickEvaluation, value: BallControlValue, kicker: Point, t_opp: float, align_time: float
+) -> KickEvaluation:
+    """``ev`` with our kicks priced for the time the kicker needs to line them up.
+
+    The kicker at ``kicker`` faces the ball along phi; a kick at angle theta needs it to walk
+    round the ball by |theta - phi| (wrapped), which takes tau = ``align_time`` * |theta - phi|
+    seconds, while the nearest opponent reaches the ball in ``t_opp`` s. As in MODEL.md's
+    control probability, the race is shared in proportion to time: we still kick with
+    p = t_opp / (t_opp + tau), else they play the ball where it lies. So
+    Q'(theta, k) = p Q(theta, k) + (1 - p) V(ball, 1); a kick straight on (tau = 0) keeps its Q.
+    The opponents' kicks (q_them) are unchanged.
+    """
+    z = ev.ball
+    if align_time <= 0.0 or not math.isfinite(t_opp):  # no cost, or nobody to race
+        return ev
+    phi = math.atan2(z.y - kicker.y, z.x - kicker.x)
+    turn = np.abs(np.remainder(ev.angles - phi + math.pi, 2.0 * math.pi) - math.pi)
+    tau = align_time * np.repeat(turn, ev.distances.shape[0])
+    keep = np.ones_like(tau)
+    slow = tau > 0.0
+    keep[slow] = t_opp / (t_opp + tau[slow])
+    theirs = value.at(z.x, z.y, 1)
+    q_us = keep * ev.q_us + (1.0 - keep) * theirs
+    best, _ = kernels.extreme_kicks(q_us, ev.q_them, ev.distances.shape[0], ev.distances)
+    return replace(ev, q_us=q_us, best=int(best))
 
 
 def clamp_ball(field: FieldSpec, ball: Point) -> Point:

@@ -112,7 +112,9 @@ _TEAMS: tuple[TeamSpec, ...] = (
 )
 
 #: Decision parameters a sweep variant ``mdp@gamma=0.8,cell=0.25`` may set.
-DECISION_KEYS = ("gamma", "cell", "min_reach", "kick_angle_sd", "kick_distance_sd", "block_radius")
+DECISION_KEYS = (
+    "gamma", "cell", "min_reach", "kick_angle_sd", "kick_distance_sd", "block_radius", "align_time"
+)
 #: The kicker's commitment (:class:`MdpVariant`), settable the same way.
 BRAIN_KEYS = ("commit_q", "commit_ball")
 SWEEP_KEYS = DECISION_KEYS + BRAIN_KEYS
