@@ -19,7 +19,8 @@ OPP = [(1, Pose(2.7, 0.0, 3.1)), (2, Pose(0.9, -0.2, 3.0)), (3, Pose(1.5, 1.1, -
 
 def test_lists_the_five_teams_then_the_improvements_then_the_ablations() -> None:
     assert [t.name for t in list_teams()] == [
-        *NAMES, "mdp-robust", "mdp-blocking", "mdp-committed", "mdp-formation", "mdp-noopp", "mdp-chaserkick"
+        *NAMES, "mdp-robust", "mdp-blocking", "mdp-committed", "mdp-aligned",
+        "mdp-formation", "mdp-noopp", "mdp-chaserkick",
     ]
     for t in list_teams():
         assert get_team(t.name) is t

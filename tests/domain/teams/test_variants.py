@@ -15,7 +15,7 @@ from soccermdp.domain.positioning import position
 from soccermdp.domain.situation import RobotState, Situation
 from soccermdp.domain.teams.mdp import COMMIT_BALL, COMMIT_Q, MdpBrain, MdpVariant
 from soccermdp.domain.teams.priority import formation_target
-from soccermdp.domain.teams.registry import COMMITTED_Q, get_team
+from soccermdp.domain.teams.registry import ALIGN_TIME, COMMITTED_Q, get_team
 from soccermdp.errors import InputError
 from tests.domain.teams.test_mdp import BALL, OPP, OWN, PRESET, _view
 
@@ -76,6 +76,16 @@ def test_sweep_variant_decides_with_its_parameters() -> None:
     brain.think(_view(OWN, 2, BALL))
     assert brain.last_decision is not None
     assert brain.last_decision.value.grid.shape == (24, 16)
+
+
+def test_mdp_aligned_decides_with_the_registered_align_time() -> None:
+    brain = get_team("mdp-aligned").make(2, PRESET, np.random.default_rng(0))
+    assert isinstance(brain, MdpBrain)
+    assert brain.variant == MdpVariant()
+    assert brain.preset.decision == dataclasses.replace(PRESET.decision, align_time=ALIGN_TIME)
+    brain.think(_view(OWN, 2, BALL))
+    assert brain.last_decision is not None
+    assert brain.last_decision.situation.params.align_time == ALIGN_TIME
 
 
 def test_mdp_committed_is_mdp_with_the_registered_commitment() -> None:

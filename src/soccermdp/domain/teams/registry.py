@@ -45,6 +45,11 @@ BLOCK_RADIUS = 0.4
 #: explorations against mdp-chaserkick found (docs/results.md); mdp keeps COMMIT_Q = 0.02.
 COMMITTED_Q = 0.2
 
+#: Seconds per radian the kicker needs to walk round the ball, for ``mdp-aligned``: measured in
+#: match logs (approaches turning 60 degrees or more took ~2 s longer than straight ones for a
+#: ~80 degree turn; docs/results.md), not tuned on results.
+ALIGN_TIME = 1.5
+
 _TEAMS: tuple[TeamSpec, ...] = (
     TeamSpec(
         "mdp", "the paper's integrated MDP framework: decision core for kick, roles and positioning", make_mdp
@@ -92,6 +97,13 @@ _TEAMS: tuple[TeamSpec, ...] = (
         f"mdp whose kicker keeps its chosen kick while it is within {COMMITTED_Q:g} of the best"
         " (instead of 0.02): fewer changes of mind under noisy perception (docs/results.md)",
         mdp_variant(MdpVariant(commit_q=COMMITTED_Q)),
+    ),
+    TeamSpec(
+        "mdp-aligned",
+        f"mdp whose kicks are priced for the time the kicker needs to line them up"
+        f" ({ALIGN_TIME:g} s per radian round the ball, racing the nearest opponent; docs/model.md):"
+        " our improvement (docs/results.md)",
+        mdp_variant(MdpVariant(), {"align_time": ALIGN_TIME}),
     ),
     # ablations of the paper's framework (docs/teams.md)
     TeamSpec(
