@@ -9,7 +9,9 @@ kicker's annotation gave its chosen kick, and the approach time: from the kicker
 within 0.35 m of the ball to its strike (time spent lining up), and the shots: strikes whose
 chosen ideal target lies in the attacked goal (the kicker's annotation), with the share of
 them that scored (with its 95 % Wilson interval); changes of mind: how often a kicker's chosen
-kick turned by more than 20 degrees from one decision to the next (per strike).
+kick turned by more than 20 degrees from one decision to the next (per strike); turn: the angle
+between the kicker's way to the ball when it arrived (0.35 m) and the kick it struck, and the
+approach time of straight (< 30 degrees) and round-the-ball (>= 60 degrees) kicks.
 """
 
 from __future__ import annotations
@@ -47,6 +49,7 @@ def study(paths: list[str]) -> dict[str, dict[str, float]]:
         shot_at: list[bool] = []
         near_since: dict[tuple[str, int], float | None] = defaultdict(lambda: None)
         aim: dict[tuple[str, int], float] = {}  # direction of the kicker's chosen kick, from the ball
+        came_from: dict[tuple[str, int], float] = {}  # kicker -> ball direction when it arrived
         ball = (0.0, 0.0)
         robots: list[list[float]] = []
         keys = [tuple(k) for k in head["robots"]]
@@ -76,6 +79,7 @@ def study(paths: list[str]) -> dict[str, dict[str, float]]:
                         if math.hypot(x - ball[0], y - ball[1]) < 0.35:
                             if near_since[key] is None:
                                 near_since[key] = r["t"]
+                                came_from[key] = math.atan2(ball[1] - y, ball[0] - x)
                         else:
                             near_since[key] = None
                     else:
@@ -101,6 +105,11 @@ def study(paths: list[str]) -> dict[str, dict[str, float]]:
                 since = near_since[key]
                 if since is not None:
                     acc[team[r["side"]]]["approach"].append(r["t"] - since)
+                    kick_dir = math.atan2(ty - by, tx - bx)
+                    turn = math.degrees(abs(math.remainder(kick_dir - came_from[key], math.tau)))
+                    acc[team[r["side"]]]["turn"].append(turn)
+                    band = "straight" if turn < 30.0 else "round" if turn >= 60.0 else "middle"
+                    acc[team[r["side"]]][band].append(r["t"] - since)
                 near_since[key] = None
             elif typ == "event" and r["kind"] == "goal":
                 goals.append((r["t"], r["side"]))
@@ -132,6 +141,10 @@ def study(paths: list[str]) -> dict[str, dict[str, float]]:
             "conversion_high": wilson(a["shot_scored"])[1],
             "approach": statistics.median(a["approach"]) if a["approach"] else math.nan,
             "changes": len(a["changes"]) / n if n else math.nan,
+            "turn": statistics.median(a["turn"]) if a["turn"] else math.nan,
+            "round_share": sum(t >= 60.0 for t in a["turn"]) / len(a["turn"]) if a["turn"] else math.nan,
+            "straight": statistics.median(a["straight"]) if a["straight"] else math.nan,
+            "round": statistics.median(a["round"]) if a["round"] else math.nan,
         }
     return out
 
@@ -155,15 +168,17 @@ def main(argv: list[str]) -> int:
     print(f"{len(argv)} logs")
     print(
         "| team | strikes | misses | strikes/min | kept | scored | shots aimed at goal "
-        "| shots scored [95 % CI] | mean chosen Q | median approach (s) | changes of mind per strike |"
+        "| shots scored [95 % CI] | mean chosen Q | median approach (s) | changes of mind per strike "
+        "| median turn (deg) | turns >= 60 deg | approach, turn < 30 / >= 60 deg (s) |"
     )
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
     for name, r in sorted(res.items()):
         print(
             f"| {name} | {r['strikes']:.0f} | {r['misses']:.0f} | {r['per_min']:.2f} | {r['kept']:.0%} | "
             f"{r['scored']:.0%} | {r['shots']:.0f} | {r['conversion']:.0%} "
             f"[{r['conversion_low']:.0%}, {r['conversion_high']:.0%}] | {r['q']:+.2f} | "
-            f"{r['approach']:.1f} | {r['changes']:.1f} |"
+            f"{r['approach']:.1f} | {r['changes']:.1f} | {r['turn']:.0f} | {r['round_share']:.0%} | "
+            f"{r['straight']:.1f} / {r['round']:.1f} |"
         )
     return 0
 

@@ -82,3 +82,8 @@ def test_a_shot_that_scores_and_a_pass_that_is_lost(tmp_path: Path) -> None:
     assert a["per_min"] == pytest.approx(2.0)
     assert a["q"] == pytest.approx((0.9 + 0.2) / 2)
     assert a["changes"] == pytest.approx(1 / 2)  # one change of mind, two strikes
+    # both home strikes went the way the kicker came (from -x): straight, after 0.3 s and 0.1 s
+    assert (a["turn"], a["round_share"]) == (0.0, 0.0)
+    assert a["straight"] == pytest.approx(0.2)
+    assert math.isnan(a["round"])
+    assert math.isnan(b["turn"])  # the away kicker was never near the ball in the frames
