@@ -46,8 +46,9 @@ class MatchOptions:
 
     def to_json(self) -> dict[str, Any]:
         """As stored; ``placement`` only when set, so files made before it existed still match."""
-        out: dict[str, Any] = {"duration": self.duration, "noise": self.noise, "field": self.field}
-        out["robots"] = self.robots
+        out: dict[str, Any] = {
+            "duration": self.duration, "noise": self.noise, "field": self.field, "robots": self.robots
+        }
         if self.placement > 0.0:
             out["placement"] = self.placement
         return out
