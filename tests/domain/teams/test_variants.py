@@ -95,6 +95,14 @@ def test_mdp_committed_is_mdp_with_the_registered_commitment() -> None:
     assert brain.preset == PRESET
 
 
+@pytest.mark.parametrize("field", ["commit_q", "commit_ball"])
+@pytest.mark.parametrize("value", [-0.1, math.nan, math.inf])
+def test_a_bad_commitment_is_refused_by_the_variant_itself(field: str, value: float) -> None:
+    with pytest.raises(InputError) as exc:
+        MdpVariant(**{field: value})  # type: ignore[arg-type]
+    assert exc.value.key == field
+
+
 def test_commitment_keys_set_the_kicker_not_the_decision_core() -> None:
     brain = get_team("mdp@commit_q=0.1,commit_ball=0.5,gamma=0.8").make(2, PRESET, np.random.default_rng(0))
     assert isinstance(brain, MdpBrain)

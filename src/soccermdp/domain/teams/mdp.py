@@ -49,6 +49,7 @@ from soccermdp.domain.skills.kick import approach_and_kick
 from soccermdp.domain.teams.base import GOALIE_NUMBER, TeamBrain, is_goalie
 from soccermdp.domain.teams.priority import formation_target
 from soccermdp.domain.teams.striker import shoot
+from soccermdp.errors import InputError
 
 #: Keep the previous kick while its Q is this close to the best one.
 COMMIT_Q = 0.02
@@ -100,6 +101,12 @@ class MdpVariant:
     commit_q: float = COMMIT_Q
     #: ... and the ball has moved less than this (m) since it was chosen.
     commit_ball: float = COMMIT_BALL
+
+    def __post_init__(self) -> None:
+        for key in ("commit_q", "commit_ball"):
+            v = getattr(self, key)
+            if not math.isfinite(v) or v < 0.0:
+                raise InputError(key, f"must be a finite number >= 0, got {v!r}")
 
 
 class MdpBrain(TeamBrain):

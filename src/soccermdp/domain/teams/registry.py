@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -150,15 +149,13 @@ def _sweep(name: str) -> TeamSpec:
         except ValueError:
             raise InputError("team", f"{name!r}: {raw!r} is not a number") from None
         if key in BRAIN_KEYS:
-            if not math.isfinite(value) or value < 0.0:
-                raise InputError("team", f"{name!r}: {key} must be a finite number >= 0, got {raw!r}")
             brain[key] = value
         else:
             overrides[key] = value
     from soccermdp.domain.config import DecisionParams
 
     DecisionParams(**overrides)  # type: ignore[arg-type]  # validate now: a bad value names its key
-    variant = MdpVariant(**brain)  # type: ignore[arg-type]
+    variant = MdpVariant(**brain)  # type: ignore[arg-type]  # validates its own keys likewise
     return TeamSpec(name, f"sweep: mdp deciding with {spec}", mdp_variant(variant, overrides))
 
 
