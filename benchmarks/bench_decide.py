@@ -5,13 +5,16 @@ Usage: .venv/bin/python benchmarks/bench_decide.py [--repeat N] [--naive-repeat 
 Prints one table: for each configuration the median wall time (ms) of
 - ``naive``: value iteration whose disk extremum is a footprint filter (one
   numpy max/min per disk offset per sweep), the way one would write it first;
-- ``cold``: our solver from V = 0;
-- ``warm``: our solver started from the solution of the previous cycle (every
-  robot moved 5 cm);
+- ``plain``: our solver as plain value iteration (``rounds=0``: Jacobi sweeps,
+  MODEL.md's iterates exactly) from V = 0;
+- ``cold``: our solver (sweeps with policy evaluation between them, see
+  ``soccermdp.domain.solver``) from V = 0;
+- ``warm plain`` / ``warm``: the same two started from the solution of the
+  previous cycle (every robot moved 5 cm), as a robot solves in play;
 - ``decide``: the whole typed decision (solve from V = 0, all kicks, roles,
   every positioning robot), what a robot calls every cycle;
 - ``json``: ``soccermdp.decide`` on a dict, with the JSON-ready output;
-and the ratio naive / cold.  The process is pinned to one core.  Grid geometry
+and the ratios naive / cold and warm plain / warm.  The process is pinned to one core.  Grid geometry
 (cell centres, reach spans) is built once per configuration and cached, as a
 robot does for its fixed configuration; ``setup`` reports that one-off cost.
 """
@@ -186,23 +189,33 @@ def measure(cfg: Config, rng: np.random.Generator, seed: int, repeat: int, naive
     gamma = cfg.params.gamma
     own, opp = s.own_xy, s.opp_xy
     sol = mdp.solve(g, own, opp, gamma)  # compile / warm caches
+    plain = mdp.solve(g, own, opp, gamma, rounds=0)
     naive_v, _ = naive_solve(g, own, opp, gamma)
+    err = float(np.max(np.abs(naive_v - np.stack((plain.own, plain.opp)))))
+    assert err < 1e-12, f"{cfg.name}: plain and naive solves differ by {err:g}"
+    bound = 2 * gamma / (1 - gamma) * VALUE_TOLERANCE  # both within their stopping error of V*
     err = float(np.max(np.abs(naive_v - np.stack((sol.own, sol.opp)))))
-    assert err < 1e-12, f"{cfg.name}: fast and naive solves differ by {err:g}"
+    assert err < bound, f"{cfg.name}: fast and naive solves differ by {err:g}"
     naive_ms = median_ms(lambda: naive_solve(g, own, opp, gamma), naive_repeat)
+    plain_ms = median_ms(lambda: mdp.solve(g, own, opp, gamma, rounds=0), repeat)
     cold_ms = median_ms(lambda: mdp.solve(g, own, opp, gamma), repeat)
     moved = situation(cfg, np.random.default_rng(seed), jitter=0.05)
     previous = mdp.solve(g, moved.own_xy, moved.opp_xy, gamma)
+    warm_plain_ms = median_ms(lambda: mdp.solve(g, own, opp, gamma, previous, rounds=0), repeat)
     warm_ms = median_ms(lambda: mdp.solve(g, own, opp, gamma, previous), repeat)
+    warm = mdp.solve(g, own, opp, gamma, previous)
+    warm_plain = mdp.solve(g, own, opp, gamma, previous, rounds=0)
     decide(s)
     decide_ms = median_ms(lambda: decide(s), repeat)
     js = situation_json(s)
     decide_json(js)
     json_ms = median_ms(lambda: decide_json(js), max(5, repeat // 5))
     return (
-        f"| {cfg.name:20s} | {g.nx:>3d}x{g.ny:<3d} | {sol.iterations:>6d} | {setup_ms:6.2f} "
-        f"| {naive_ms:8.2f} | {cold_ms:7.3f} | {warm_ms:7.3f} | {decide_ms:7.3f} | {json_ms:7.3f} "
-        f"| {naive_ms / cold_ms:9.0f}x |"
+        f"| {cfg.name:20s} | {g.nx:>3d}x{g.ny:<3d} | {plain.iterations:>3d}/{sol.iterations:<3d} "
+        f"| {warm_plain.iterations:>3d}/{warm.iterations:<3d} | {setup_ms:6.2f} "
+        f"| {naive_ms:8.2f} | {plain_ms:7.3f} | {cold_ms:7.3f} | {warm_plain_ms:10.3f} | {warm_ms:7.3f} "
+        f"| {decide_ms:7.3f} | {json_ms:7.3f} | {naive_ms / cold_ms:9.0f}x "
+        f"| {warm_plain_ms / warm_ms:15.1f}x |"
     )
 
 
@@ -218,8 +231,9 @@ def main() -> int:
     print(f"machine: {machine()}")
     print(f"median of {args.repeat} runs (naive: {args.naive_repeat}); times in ms\n")
     header = (
-        f"| {'configuration':20s} | {'grid':7s} | sweeps | {'setup':>6s} | {'naive':>8s} | {'cold':>7s} "
-        f"| {'warm':>7s} | {'decide':>7s} | {'json':>7s} | naive/cold |"
+        f"| {'configuration':20s} | {'grid':7s} | sweeps  | warm sw | {'setup':>6s} | {'naive':>8s} "
+        f"| {'plain':>7s} | {'cold':>7s} | warm plain | {'warm':>7s} | {'decide':>7s} | {'json':>7s} "
+        f"| naive/cold | warm plain/warm |"
     )
     print(header)
     print("|" + "|".join("-" * (len(c)) for c in header.split("|")[1:-1]) + "|")
@@ -227,7 +241,8 @@ def main() -> int:
         print(measure(cfg, rng, args.seed, args.repeat, args.naive_repeat))
     cold = cold_process_ms(5)
     print(f"\ncold process `soccermdp decide examples/situation.json`: {cold:.0f} ms (median of 5)")
-    print("fast and naive values agree to 1e-12 on every configuration")
+    print("sweeps: plain / ours; plain and naive values agree to 1e-12 on every configuration, ours")
+    print("within both stopping errors (2 gamma / (1 - gamma) x 1e-9)")
     return 0
 
 

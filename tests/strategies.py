@@ -13,11 +13,13 @@ import math
 from dataclasses import dataclass, replace
 from typing import Any
 
+import numpy as np
 from hypothesis import assume
 from hypothesis import strategies as st
 
 from soccermdp.domain.config import DecisionParams, FieldSpec
 from soccermdp.domain.frame import Point, Pose
+from soccermdp.domain.mdp import BallControlValue
 from soccermdp.domain.situation import RobotState, Situation
 from tests.domain import reference as ref
 
@@ -158,6 +160,16 @@ def to_reference(c: Case, value: ref.Value | None = None) -> ref.Decision:
         DEFAULT_SPEED,
         value,
     )
+
+
+def ref_value(v: BallControlValue) -> ref.Value:
+    """The solver's value as the reference's: what is computed *from* V is checked on the same V.
+
+    The solver and the reference's value iteration each stop within their stopping error
+    of the fixed point, by different routes (tests/domain/test_mdp_exact.py checks that);
+    kick and positioning values are checked to rounding on one shared V.
+    """
+    return ref.Value(np.array(v.own), np.array(v.opp), v.iterations, v.residual)
 
 
 def on_field_xy(robots: tuple[RobotCase, ...]) -> list[tuple[float, float]]:

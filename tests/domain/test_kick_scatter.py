@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from soccermdp.domain.config import DecisionParams
-from soccermdp.domain.decision import decide
+from soccermdp.domain.decision import Decision, decide
 from soccermdp.domain.kicking import evaluate_kicks
 from soccermdp.errors import InputError
 from tests import strategies as strat
@@ -21,18 +21,22 @@ EXACT = 1e-9
 sds = st.tuples(st.floats(0.0, 0.3), st.floats(0.0, 0.3))
 
 
-def _scattered(c: strat.Case, a_sd: float, d_sd: float) -> tuple[np.ndarray, np.ndarray, int, int]:
+def _decided(c: strat.Case, a_sd: float, d_sd: float) -> Decision:
     s = strat.to_situation(c)
-    s = replace(s, params=replace(s.params, kick_angle_sd=a_sd, kick_distance_sd=d_sd))
-    d = decide(s)
+    return decide(replace(s, params=replace(s.params, kick_angle_sd=a_sd, kick_distance_sd=d_sd)))
+
+
+def _scattered(c: strat.Case, a_sd: float, d_sd: float) -> tuple[np.ndarray, np.ndarray, int, int]:
+    d = _decided(c, a_sd, d_sd)
     return d.kicks.q_us, d.kicks.q_them, d.kicks.best, d.kicks.worst
 
 
 @settings(max_examples=40, deadline=None)
 @given(strat.situations(), sds)
 def test_expected_q_equals_the_reference(c: strat.Case, sd: tuple[float, float]) -> None:
-    q_us, q_them, best, worst = _scattered(c, *sd)
-    r = strat.to_reference(c)
+    d = _decided(c, *sd)
+    q_us, q_them, best, worst = d.kicks.q_us, d.kicks.q_them, d.kicks.best, d.kicks.worst
+    r = strat.to_reference(c, strat.ref_value(d.value))
     p = c.params
     expect = ref.scattered_kicks(
         strat.ref_field(c.field), r.grid, r.value, c.ball, p.kicks, p.angles,
@@ -113,7 +117,7 @@ def test_blocked_kicks_equal_the_reference(c: strat.Case, sd: tuple[float, float
     s = strat.to_situation(c)
     s = replace(s, params=replace(s.params, kick_angle_sd=sd[0], kick_distance_sd=sd[1], block_radius=radius))
     d = decide(s)
-    r = strat.to_reference(c)
+    r = strat.to_reference(c, strat.ref_value(d.value))
     p = c.params
     expect = ref.scattered_kicks(
         strat.ref_field(c.field), r.grid, r.value, c.ball, p.kicks, p.angles,

@@ -62,7 +62,7 @@ def assert_choice(chosen: int, ours_q: np.ndarray, kicks: Sequence[ref.KickRef],
 
 def check_case(c: strat.Case) -> None:
     d = decide(strat.to_situation(c))
-    r = strat.to_reference(c)
+    r = strat.to_reference(c, strat.ref_value(d.value))
     assert_kicks_match(d.kicks, r.kicks)
     assert_choice(d.kicks.best, d.kicks.q_us, r.kicks, True)
     assert_choice(d.kicks.worst, d.kicks.q_them, r.kicks, False)
@@ -103,9 +103,9 @@ def test_kicks_from_many_balls_equal_reference(
         strat.RobotCase(7, -1.2, -0.3),
     )
     base = strat.Case(f, strat.ParamsCase(cell, 0.9, kicks, angles), (0.0, 0.0), own, opp)
-    value = strat.to_reference(base).value
     s = strat.to_situation(base)
     v = mdp.solve(grid_for(s.field, s.params), s.own_xy, s.opp_xy, 0.9)
+    value = strat.ref_value(v)
     seen: set[str] = set()
     balls = [(float(rng.uniform(-hx, hx)), float(rng.uniform(-hy, hy))) for _ in range(12)]
     balls += [(hx - 0.1, 0.05), (-hx + 0.1, -0.05), (0.3, hy - 0.05)]

@@ -1,9 +1,15 @@
-"""The value-iteration solver against the brute-force reference, to 1e-9.
+"""The solver against the brute-force reference.
 
-Both run Jacobi sweeps from V = 0 and stop at the first sweep whose largest
-change is below 1e-9, so their iterates agree to rounding (~1e-12).  Against
-the exact fixed point (the reference iterated to 1e-13) the solver may be off
-by its stopping error, at most gamma / (1 - gamma) times its last change.
+The solver (modified policy iteration, :mod:`soccermdp.domain.solver`) and the
+reference's Jacobi value iteration reach the fixed point by different routes;
+both stop at a full sweep whose largest change is below 1e-9, so each answer
+lies within gamma / (1 - gamma) times that change of the fixed point.  Checked
+here: against the exact fixed point (the reference iterated to 1e-13) the
+solver is within that bound, from cold and warm starts and for any number of
+policy rounds; its answer really is a converged sweep (one more brute-force
+sweep moves it by at most gamma times its last change); and with ``rounds = 0``
+(plain value iteration) its iterates are the reference's, to rounding
+(~1e-12), sweep for sweep.
 """
 
 from __future__ import annotations
@@ -13,7 +19,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from soccermdp.domain import mdp
+from soccermdp.domain import mdp, solver
 from soccermdp.domain.grid import grid_for
 from soccermdp.domain.mdp import BallControlValue
 from tests import strategies as strat
@@ -22,16 +28,33 @@ from tests.domain import reference as ref
 EXACT = 1e-9
 
 
-def solve_case(c: strat.Case) -> BallControlValue:
+def solve_case(
+    c: strat.Case, rounds: int = solver.ROUNDS, start: BallControlValue | None = None
+) -> BallControlValue:
     s = strat.to_situation(c)
-    return mdp.solve(grid_for(s.field, s.params), s.own_xy, s.opp_xy, s.params.gamma)
+    return mdp.solve(grid_for(s.field, s.params), s.own_xy, s.opp_xy, s.params.gamma, start, rounds=rounds)
 
 
-def ref_solve(c: strat.Case, tol: float = ref.VALUE_TOL) -> ref.Value:
+def ref_solve(c: strat.Case, tol: float = ref.VALUE_TOL, start: BallControlValue | None = None,
+              max_sweeps: int = 100_000) -> ref.Value:
     g = ref.make_grid(strat.ref_field(c.field), c.params.cell)
     return ref.value_iteration(
-        g, max(c.params.kicks), c.params.gamma, strat.on_field_xy(c.own), strat.on_field_xy(c.opp), tol
+        g, max(c.params.kicks), c.params.gamma, strat.on_field_xy(c.own), strat.on_field_xy(c.opp), tol,
+        None if start is None else (np.array(start.own), np.array(start.opp)), max_sweeps,
     )
+
+
+def assert_near_fixed_point(c: strat.Case, v: BallControlValue) -> None:
+    """|V - V*| <= gamma / (1 - gamma) |V - V_prev| for a gamma-contraction, and V is converged."""
+    assert v.residual < ref.VALUE_TOL
+    exact = ref_solve(c, tol=1e-13)
+    gamma = c.params.gamma
+    bound = gamma / (1 - gamma) * (v.residual + 1e-13) + 1e-14
+    assert float(np.abs(v.own - exact.own).max()) <= bound
+    assert float(np.abs(v.opp - exact.opp).max()) <= bound
+    # one more brute-force sweep from the answer moves it by at most gamma x its last change
+    again = ref_solve(c, start=v, max_sweeps=1)
+    assert again.change <= gamma * v.residual + 1e-12
 
 
 def random_case(
@@ -61,24 +84,25 @@ KICK_SETS = [(0.75, 1.5, 2.25, 3.0), (0.8,), (1.1, 0.55), (5.0,)]
 
 @pytest.mark.parametrize(("f", "cell"), FIELDS)
 @pytest.mark.parametrize("kicks", KICK_SETS)
-def test_values_equal_reference_on_fixed_fields(
+def test_plain_value_iteration_equals_reference_on_fixed_fields(
     f: strat.FieldCase, cell: float, kicks: tuple[float, ...]
 ) -> None:
     rng = np.random.default_rng(abs(hash((f.length, cell, kicks))) % 2**32)
     for _ in range(2):
         c = random_case(rng, f, cell, kicks, float(rng.choice([0.9, 0.7])))
-        v = solve_case(c)
+        v = solve_case(c, rounds=0)
         r = ref_solve(c)
         np.testing.assert_allclose(v.own, r.own, rtol=0, atol=EXACT)
         np.testing.assert_allclose(v.opp, r.opp, rtol=0, atol=EXACT)
         assert abs(v.iterations - r.sweeps) <= 1
         assert v.residual < 1e-9
+        assert v.passes == 0
 
 
 @settings(max_examples=60, deadline=None)
 @given(strat.situations())
-def test_values_equal_reference(c: strat.Case) -> None:
-    v = solve_case(c)
+def test_plain_value_iteration_equals_reference(c: strat.Case) -> None:
+    v = solve_case(c, rounds=0)
     r = ref_solve(c)
     np.testing.assert_allclose(v.own, r.own, rtol=0, atol=EXACT)
     np.testing.assert_allclose(v.opp, r.opp, rtol=0, atol=EXACT)
@@ -86,16 +110,56 @@ def test_values_equal_reference(c: strat.Case) -> None:
     assert v.residual == pytest.approx(r.change, abs=1e-12)
 
 
-@settings(max_examples=25, deadline=None)
-@given(strat.situations(max_nx=10, max_ny=8))
-def test_values_are_within_stopping_error_of_the_fixed_point(c: strat.Case) -> None:
-    """|V_k - V*| <= gamma / (1 - gamma) |V_k - V_(k-1)| for a gamma-contraction."""
+@pytest.mark.parametrize(("f", "cell"), FIELDS)
+@pytest.mark.parametrize("kicks", KICK_SETS)
+def test_values_reach_the_fixed_point_on_fixed_fields(
+    f: strat.FieldCase, cell: float, kicks: tuple[float, ...]
+) -> None:
+    rng = np.random.default_rng(abs(hash((f.width, cell, kicks))) % 2**32)
+    for _ in range(2):
+        c = random_case(rng, f, cell, kicks, float(rng.choice([0.9, 0.7])))
+        assert_near_fixed_point(c, solve_case(c))
+
+
+@settings(max_examples=40, deadline=None)
+@given(strat.situations(max_nx=10, max_ny=8), st.sampled_from([0, 1, 2, 5, solver.ROUNDS]))
+def test_values_are_within_stopping_error_of_the_fixed_point(c: strat.Case, rounds: int) -> None:
+    assert_near_fixed_point(c, solve_case(c, rounds=rounds))
+
+
+@settings(max_examples=30, deadline=None)
+@given(strat.situations(max_nx=10, max_ny=8), st.data())
+def test_warm_policies_from_another_situation_reach_the_fixed_point(
+    c: strat.Case, data: st.DataObject
+) -> None:
+    """The previous solve's policies are evaluated first: however wrong they are now, the answer is exact."""
+    other = strat.Case(
+        c.field, c.params, c.ball, data.draw(strat.teams(c.field)), data.draw(strat.teams(c.field))
+    )
+    start = solve_case(other)
+    assert start.policy is not None
+    warm = solve_case(c, start=start)
+    assert_near_fixed_point(c, warm)
+
+
+def test_a_solution_warm_started_from_itself_takes_one_sweep() -> None:
+    c = random_case(np.random.default_rng(11), strat.FieldCase(6.0, 4.0, 1.4), 0.5, (0.75, 1.5, 3.0), 0.9)
     v = solve_case(c)
-    exact = ref_solve(c, tol=1e-13)
-    gamma = c.params.gamma
-    bound = gamma / (1 - gamma) * (v.residual + 1e-13) + 1e-14
-    assert float(np.abs(v.own - exact.own).max()) <= bound
-    assert float(np.abs(v.opp - exact.opp).max()) <= bound
+    again = solve_case(c, start=v)
+    assert again.iterations == 1
+    assert float(np.abs(again.own - v.own).max()) < 1e-9
+
+
+def test_policy_rounds_need_fewer_sweeps_than_plain_value_iteration() -> None:
+    """What the rounds are for (the speed itself is in benchmarks/bench_decide.py)."""
+    rng = np.random.default_rng(5)
+    f = strat.FieldCase(6.0, 4.0, 1.4)
+    plain, rounds = [], []
+    for _ in range(10):
+        c = random_case(rng, f, 0.5, (0.75, 1.5, 2.25, 3.0), 0.9)
+        plain.append(solve_case(c, rounds=0).iterations)
+        rounds.append(solve_case(c).iterations)
+    assert sum(rounds) < 0.5 * sum(plain)
 
 
 def test_solution_satisfies_the_bellman_equations_directly() -> None:

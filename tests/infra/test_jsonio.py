@@ -268,6 +268,8 @@ def test_value_grid_is_nx_by_ny_with_own_i_j_at_x_i_y_j(c: strat.Case) -> None:
     assert_plain_json(out)
     nx, ny = strat.grid_shape(c.field, c.params.cell)
     r = strat.to_reference(c)
+    g = c.params.gamma
+    near = 2 * g / (1 - g) * 1e-9 + 1e-12  # solver and reference: each within its stopping error of V*
     val = out["value"]
     assert len(val["x"]) == nx
     assert len(val["y"]) == ny
@@ -276,10 +278,10 @@ def test_value_grid_is_nx_by_ny_with_own_i_j_at_x_i_y_j(c: strat.Case) -> None:
     for layer, expected in (("own", r.value.own), ("opp", r.value.opp)):
         assert len(val[layer]) == nx
         assert all(len(row) == ny for row in val[layer])
-        np.testing.assert_allclose(np.array(val[layer]), expected, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(np.array(val[layer]), expected, rtol=0, atol=near)
     assert len(out["kicks"]) == len(c.params.kicks) * c.params.angles
-    assert out["kick"]["q"] == pytest.approx(max(k.q_us for k in r.kicks), abs=1e-9)
-    assert out["opponent_kick"]["q"] == pytest.approx(min(k.q_them for k in r.kicks), abs=1e-9)
+    assert out["kick"]["q"] == pytest.approx(max(k.q_us for k in r.kicks), abs=near)
+    assert out["opponent_kick"]["q"] == pytest.approx(min(k.q_them for k in r.kicks), abs=near)
     assert out["roles"] == {str(k): v for k, v in r.roles.items()}
     assert set(out["positioning"]) == {str(k) for k in r.rho}
 

@@ -10,11 +10,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
-from soccermdp.domain import kernels
+from soccermdp.domain import kernels, solver
 from soccermdp.domain.config import VALUE_TOLERANCE
+from soccermdp.domain.fastnew import maker
 from soccermdp.domain.grid import Grid
 
 
@@ -25,10 +27,16 @@ class BallControlValue:
     grid: Grid
     own: np.ndarray
     opp: np.ndarray
-    #: Value-iteration sweeps used.
+    #: Value-iteration sweeps (full Bellman backups) used.
     iterations: int
     #: Largest change of the last sweep (below the tolerance once converged).
     residual: float
+    #: Where each cell's extremum lay in the last sweep (flat cell index ``i * ny + j``):
+    #: the greedy policies, ``policy[0]`` ours (max), ``policy[1]`` theirs (min).  A warm
+    #: start looks there first (see :mod:`soccermdp.domain.solver`); None: unknown.
+    policy: np.ndarray | None = None
+    #: Policy-evaluation passes between the sweeps.
+    passes: int = 0
 
     def at(self, x: float, y: float, layer: int) -> float:
         """V(z, layer) by bilinear interpolation, clamped to the outermost centres."""
@@ -43,9 +51,14 @@ def control(x: float, y: float, own_xy: np.ndarray, opp_xy: np.ndarray) -> tuple
     return float(p), float(q)
 
 
-def max_sweeps(gamma: float, tol: float = VALUE_TOLERANCE) -> int:
-    """An upper bound on the sweeps value iteration needs (the change shrinks by gamma)."""
-    return math.ceil(math.log(tol / 2.0) / math.log(gamma)) + 10
+@lru_cache(maxsize=256)
+def max_sweeps(gamma: float, tol: float = VALUE_TOLERANCE, rounds: int = solver.ROUNDS) -> int:
+    """An upper bound on the sweeps needed: ``rounds`` of policy iteration, then value
+    iteration from wherever they left (the change shrinks by gamma per sweep)."""
+    return rounds + math.ceil(math.log(tol / 2.0) / math.log(gamma)) + 10
+
+
+_value = maker(BallControlValue)  # BallControlValue(...), all fields positional, built faster
 
 
 def solve(
@@ -55,19 +68,28 @@ def solve(
     gamma: float,
     start: BallControlValue | None = None,
     tol: float = VALUE_TOLERANCE,
+    rounds: int = solver.ROUNDS,
 ) -> BallControlValue:
-    """Value iteration from V = 0, or from ``start`` (warm start: same fixed point)."""
-    p, q = kernels.control_grid(grid.xs, grid.ys, own_xy, opp_xy)
+    """Value iteration from V = 0, or from ``start`` (warm start: same fixed point).
+
+    ``rounds``: full sweeps with policy evaluation in between (0: plain value
+    iteration, MODEL.md's sweeps one after the other); see :mod:`soccermdp.domain.solver`.
+    """
     if start is not None and start.grid is grid:
         v0 = start.own.copy()
         v1 = start.opp.copy()
+        known = start.policy
     else:
         v0 = np.zeros(grid.shape)
         v1 = np.zeros(grid.shape)
-    sweeps, residual = kernels.solve(
-        p, q, grid.goal_for, grid.goal_against, grid.span_di, grid.span_w,
-        grid.imax_hi, grid.imin_lo, gamma, tol, max_sweeps(gamma, tol), v0, v1,
+        known = None
+    policy = np.zeros((2, *grid.shape), dtype=np.int64) if known is None else known.copy()
+    sweeps, passes, residual = solver.solve(
+        grid.xs, grid.ys, own_xy, opp_xy, grid.goal_for, grid.goal_against, grid.span_di,
+        grid.span_w, grid.imax_hi, grid.imin_lo, gamma, tol, max_sweeps(gamma, tol, rounds),
+        v0, v1, policy, rounds, solver.PASSES, solver.PASS_TOL,
     )
     v0.setflags(write=False)
     v1.setflags(write=False)
-    return BallControlValue(grid, v0, v1, int(sweeps), float(residual))
+    policy.setflags(write=False)
+    return _value(grid, v0, v1, sweeps, residual, policy, passes)

@@ -99,6 +99,34 @@ class Situation:
     def speed_of(self, robot: RobotState) -> float:
         return self.robot_speed if robot.speed is None else robot.speed
 
+    @classmethod
+    def trusted(
+        cls,
+        field: FieldSpec,
+        params: DecisionParams,
+        ball: Point,
+        own: tuple[RobotState, ...],
+        opp: tuple[RobotState, ...],
+        robot_speed: float,
+        own_xy: np.ndarray,
+        opp_xy: np.ndarray,
+    ) -> Situation:
+        """A situation whose caller has established every check of ``__post_init__``.
+
+        For the decision loop of a team (ten times a second per robot), which builds
+        its situations from a perception it has already clamped and checked in the
+        same pass that builds the position arrays (:func:`soccermdp.domain.teams.mdp.situation_of`):
+        checking again here was a tenth of a robot's thinking.  The object is the
+        same as the validating constructor's (frozen, same fields); ``own_xy`` /
+        ``opp_xy`` are the (n, 2) positions of the robots not penalised, read-only.
+        """
+        s = object.__new__(cls)
+        s.__dict__.update(
+            field=field, params=params, ball=ball, own=own, opp=opp, robot_speed=robot_speed,
+            _own_xy=own_xy, _opp_xy=opp_xy,
+        )
+        return s
+
 
 def _check_point(key: str, x: float, y: float, f: FieldSpec) -> None:
     if not (math.isfinite(x) and math.isfinite(y)):

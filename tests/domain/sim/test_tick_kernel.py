@@ -17,10 +17,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from soccermdp.domain.config import preset
+from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point, Pose, wrap_angle
 from soccermdp.domain.sim import referee as rules
 from soccermdp.domain.sim.engine import Engine
-from soccermdp.domain.sim.fastnew import maker
 from soccermdp.domain.sim.noise import REALISTIC
 from soccermdp.domain.sim.physics import PhysicsWorld
 from soccermdp.domain.sim.spec import SimSpec, sim_spec

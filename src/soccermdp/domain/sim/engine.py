@@ -36,9 +36,9 @@ from operator import attrgetter
 
 import numpy as np
 
+from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Pose, mirror_pose
 from soccermdp.domain.sim import referee as rules
-from soccermdp.domain.sim.fastnew import maker
 from soccermdp.domain.sim.noise import ActuationNoise
 from soccermdp.domain.sim.physics import PhysicsWorld
 from soccermdp.domain.sim.rolling import kick_speed

@@ -27,8 +27,8 @@ from typing import Protocol
 
 import numpy as np
 
+from soccermdp.domain.fastnew import maker
 from soccermdp.domain.sim.engine import Engine
-from soccermdp.domain.sim.fastnew import maker
 from soccermdp.domain.sim.noise import NoiseProfile
 from soccermdp.domain.sim.perception import BallMemory, Perceiver
 from soccermdp.domain.sim.scenario import initial_state, placed

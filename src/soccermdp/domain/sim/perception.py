@@ -21,9 +21,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point, Pose, wrap_angle
 from soccermdp.domain.sim import referee as rules
-from soccermdp.domain.sim.fastnew import maker
 from soccermdp.domain.sim.noise import PerceptionNoise
 from soccermdp.domain.sim.spec import SimSpec
 from soccermdp.domain.sim.state import SimState

@@ -23,13 +23,14 @@ sees no opponent decides against an empty opponent team.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from soccermdp.domain.config import Preset
 from soccermdp.domain.decision import Decision, DecisionMaker
+from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.kicking import clamp_ball
 from soccermdp.domain.roles import Role
@@ -67,6 +68,50 @@ def _clamp(preset: Preset, x: float, y: float) -> tuple[float, float]:
 
 #: Stands in for an unseen opponent team: penalised robots count for nothing.
 _NOBODY = (RobotState(-1, Pose(0.0, 0.0), penalised=True),)
+_NO_XY = np.zeros((0, 2))
+_NO_XY.setflags(write=False)
+_robot_state = maker(RobotState)
+
+
+def _team(
+    robots: Sequence[SeenRobot], hx: float, hy: float, key: str
+) -> tuple[tuple[RobotState, ...], np.ndarray]:
+    """The decision core's robots and their (n, 2) positions on the field, in one pass.
+
+    Clamps positions more than ``CLAMP_MARGIN`` off the field, and checks what
+    :class:`Situation` checks (finite positions and headings, unique ids, at most one
+    goalie), so the situation can be built :meth:`~Situation.trusted`.
+    """
+    out: list[RobotState] = []
+    xy: list[float] = []
+    goalies = 0
+    for k, r in enumerate(robots):
+        p = r.pose
+        x, y = p.x, p.y
+        if not (-hx <= x <= hx and -hy <= y <= hy):  # rare: clamp; NaN is refused
+            if not (math.isfinite(x) and math.isfinite(y)):
+                raise InputError(
+                    f"{key}[{k}].pose", f"coordinates must be finite numbers, got [{x!r}, {y!r}]"
+                )
+            x, y = min(max(x, -hx), hx), min(max(y, -hy), hy)
+            p = Pose(x, y, p.theta)
+        if not math.isfinite(p.theta):
+            raise InputError(f"{key}[{k}].pose", "heading must be a finite number")
+        goalie = r.goalie or r.number == GOALIE_NUMBER
+        goalies += goalie
+        out.append(_robot_state(r.number, p, goalie, r.penalised, None))
+        if not r.penalised:
+            xy.append(x)
+            xy.append(y)
+    if goalies > 1:
+        raise InputError(key, f"{goalies} robots are marked goalie; a team has at most one")
+    if len({r.id for r in out}) != len(out):
+        raise InputError(key, "duplicate robot numbers")
+    if not xy:
+        return tuple(out), _NO_XY
+    arr = np.array(xy).reshape(-1, 2)
+    arr.setflags(write=False)
+    return tuple(out), arr
 
 
 def situation_of(perception: Perception, preset: Preset, ball: Point) -> Situation:
@@ -74,19 +119,16 @@ def situation_of(perception: Perception, preset: Preset, ball: Point) -> Situati
     f = preset.field
     hx = 0.5 * f.length + CLAMP_MARGIN
     hy = 0.5 * f.width + CLAMP_MARGIN
-
-    def state(r: SeenRobot) -> RobotState:
-        p = r.pose
-        if not (-hx <= p.x <= hx and -hy <= p.y <= hy):  # rare: clamp (NaN stays NaN and is refused)
-            p = Pose(min(max(p.x, -hx), hx), min(max(p.y, -hy), hy), p.theta)
-        return RobotState(r.number, p, r.goalie or r.number == GOALIE_NUMBER, r.penalised)
-
-    me = perception.me
-    own = (state(me), *[state(r) for r in perception.teammates])
-    opp = tuple([state(r) for r in perception.opponents]) or _NOBODY
+    own, own_xy = _team((perception.me, *perception.teammates), hx, hy, "own")
+    if perception.opponents:
+        opp, opp_xy = _team(perception.opponents, hx, hy, "opp")
+    else:
+        opp, opp_xy = _NOBODY, _NO_XY
     if not (-hx <= ball.x <= hx and -hy <= ball.y <= hy):
+        if not (math.isfinite(ball.x) and math.isfinite(ball.y)):
+            raise InputError("ball", f"coordinates must be finite numbers, got [{ball.x!r}, {ball.y!r}]")
         ball = Point(*_clamp(preset, ball.x, ball.y))
-    return Situation(f, preset.decision, ball, own, opp, preset.robot_speed)
+    return Situation.trusted(f, preset.decision, ball, own, opp, preset.robot_speed, own_xy, opp_xy)
 
 
 @dataclass(frozen=True, slots=True)
