@@ -228,3 +228,25 @@ def test_robot_stands_on_x_max_when_x_min_is_fixed_and_x_max_in_reach() -> None:
     assert r.value.own[r.grid.nx // 4, r.grid.ny // 2] > r.value.opp[r.grid.nx // 4, r.grid.ny // 2]
     assert (choice.target.x, choice.target.y) == pytest.approx(x_max.target, abs=1e-12)
     assert choice.mode == "attack"
+
+
+def test_a_robot_off_the_edge_finds_the_corner_of_its_clipped_disk() -> None:
+    """Regression: off the field (y > W/2) the reachable part of the disk is clipped by the
+    side line; the lattice covered its corners sparsely and missed the best place, found
+    by the dense search at the end of the chord (Hypothesis found this case)."""
+    f = strat.FieldCase(4.640625, 3.375, 1.6875)
+    params = strat.ParamsCase(0.5625, 0.9, (1.16015625, 1.740234375, 2.3203125), 5, 0.0)
+    own = (
+        strat.RobotCase(0, 0.0, 0.0, penalised=True),
+        strat.RobotCase(1, 2.0, 1.9375),
+        strat.RobotCase(2, -0.5, 0.75),
+    )
+    c = strat.Case(f, params, (-0.375, 0.0), own, (strat.RobotCase(0, 1.0, 0.0),))
+    d, r = decided(c)
+    choice = d.positioning[1]
+    pts = dense_disk(c.field, (2.0, 1.9375), choice.reach)
+    best = max(reference_q(c, d, r, 1, p) for p in pts)
+    stay = reference_q(c, d, r, 1, (2.0, 1.9375))
+    assert best - stay > 1e-4  # moving pays, a little
+    assert choice.q >= best - DENSE_SHARE * (best - stay) - EXACT
+    assert choice.target.y == f.width / 2  # on the side line, where the disk's rim crosses it

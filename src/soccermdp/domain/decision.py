@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from soccermdp.domain import kernels, mdp
+from soccermdp.domain.fastnew import maker
 from soccermdp.domain.grid import grid_for
 from soccermdp.domain.kicking import KickEvaluation, aligned, evaluate_kicks
 from soccermdp.domain.mdp import BallControlValue
@@ -29,6 +30,9 @@ class Decision:
     positioning: dict[int, PositioningChoice]
     #: p_own at the ball with every robot where it is now (eq. 19's weight).
     p_now: float
+
+
+_decision = maker(Decision)  # Decision(...), all fields positional, built faster (fastnew)
 
 
 def decide(situation: Situation, start: BallControlValue | None = None) -> Decision:
@@ -55,7 +59,7 @@ def decide(situation: Situation, start: BallControlValue | None = None) -> Decis
         for r in roles.positioning:
             rho = reach(d_kick, d_opp, situation.speed_of(r), kicker_speed, params.min_reach)
             positioning[r.id] = position_in_team(f, value, kicks, own_xy, row[r.id], rho, weight, opp_xy)
-    return Decision(situation, roles, value, kicks, positioning, float(p_now))
+    return _decision(situation, roles, value, kicks, positioning, float(p_now))
 
 
 class DecisionMaker:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from dataclasses import field as dataclass_field
 from functools import lru_cache
 
 import numpy as np
@@ -42,6 +43,13 @@ class Grid:
     imax_hi: int
     #: Columns < this all reach the own goal (opponents' layer fixed at -gamma).
     imin_lo: int
+    #: The first cell centre, ``xs[0]`` and ``ys[0]``, as floats (the interpolation origin).
+    x0: float = dataclass_field(init=False, repr=False)
+    y0: float = dataclass_field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "x0", float(self.xs[0]))
+        object.__setattr__(self, "y0", float(self.ys[0]))
 
     @property
     def shape(self) -> tuple[int, int]:

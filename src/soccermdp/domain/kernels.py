@@ -431,24 +431,56 @@ def position_candidates(
     by: float,
 ) -> np.ndarray:
     """The robot's own place, then ``lattice`` (unit disk) scaled to rho, then
-    ``segment`` points between the reachable points nearest a and b; only
-    points on the field and within rho."""
+    ``segment`` points between the reachable points nearest a and b, then the
+    corners of the reachable part of the field (where the disk's rim crosses a
+    field line, and field corners within rho); only points on the field and
+    within rho.
+
+    The corners matter when the disk reaches over a field line (a robot near or
+    off the edge): the lattice covers such a clipped disk only sparsely near
+    its corners, and Q is often best at one.
+    """
     pa = _into(ax, ay, cx, cy, rho, hx, hy)
     pb = _into(bx, by, cx, cy, rho, hx, hy)
     n_l = lattice.shape[0]
-    out = np.empty((1 + n_l + segment, 2))
+    n_c = 12  # <= 8 rim crossings and 4 field corners
+    out = np.empty((1 + n_l + segment + n_c, 2))
     out[0, 0] = cx
     out[0, 1] = cy
     m = 1
     lim = (rho * (1.0 + 1e-12)) ** 2
-    for k in range(n_l + segment):
+    corners = np.empty((n_c, 2))
+    for k in range(4):  # field lines x = +-hx (k = 0, 1) and y = +-hy (k = 2, 3)
+        line = hx if k % 2 == 0 else -hx
+        if k >= 2:
+            line = hy if k % 2 == 0 else -hy
+        off = (line - cx) if k < 2 else (line - cy)
+        h2 = rho * rho - off * off
+        h = math.sqrt(h2) if h2 > 0.0 else 0.0
+        for sgn in range(2):
+            t = h if sgn == 0 else -h
+            if k < 2:
+                corners[2 * k + sgn, 0] = line
+                corners[2 * k + sgn, 1] = cy + t
+            else:
+                corners[2 * k + sgn, 0] = cx + t
+                corners[2 * k + sgn, 1] = line
+            if h2 < 0.0:  # the line is out of reach: a point that fails the test below
+                corners[2 * k + sgn, 0] = math.inf
+    for k in range(4):
+        corners[8 + k, 0] = hx if k % 2 == 0 else -hx
+        corners[8 + k, 1] = hy if k < 2 else -hy
+    for k in range(n_l + segment + n_c):
         if k < n_l:
             x = cx + rho * lattice[k, 0]
             y = cy + rho * lattice[k, 1]
-        else:
+        elif k < n_l + segment:
             t = (k - n_l) / (segment - 1) if segment > 1 else 0.0
             x = pa[0] + t * (pb[0] - pa[0])
             y = pa[1] + t * (pb[1] - pa[1])
+        else:
+            x = corners[k - n_l - segment, 0]
+            y = corners[k - n_l - segment, 1]
         if abs(x) <= hx and abs(y) <= hy and (x - cx) ** 2 + (y - cy) ** 2 <= lim:
             out[m, 0] = x
             out[m, 1] = y
@@ -573,3 +605,29 @@ def extreme_kicks(q_us: np.ndarray, q_them: np.ndarray, n_dist: int, dists: np.n
         if a < b or (a == b and dists[k % n_dist] > dists[worst % n_dist]):
             worst = k
     return best, worst
+
+
+@njit(cache=True)
+def kick_table(
+    bx: float,
+    by: float,
+    dists: np.ndarray,
+    thetas: np.ndarray,
+    half_length: float,
+    half_width: float,
+    half_goal: float,
+    v0: np.ndarray,
+    v1: np.ndarray,
+    x0: float,
+    y0: float,
+    dx: float,
+    dy: float,
+    own: np.ndarray,
+    opp: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, int, int]:
+    """:func:`kick_values` and :func:`extreme_kicks` of it in one call (the common case)."""
+    tgt, q_us, q_them, kind = kick_values(
+        bx, by, dists, thetas, half_length, half_width, half_goal, v0, v1, x0, y0, dx, dy, own, opp
+    )
+    best, worst = extreme_kicks(q_us, q_them, dists.shape[0], dists)
+    return tgt, q_us, q_them, kind, best, worst

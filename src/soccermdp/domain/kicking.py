@@ -17,6 +17,7 @@ import numpy as np
 
 from soccermdp.domain import kernels
 from soccermdp.domain.config import DecisionParams, FieldSpec
+from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point
 from soccermdp.domain.mdp import BallControlValue
 
@@ -63,6 +64,7 @@ class KickEvaluation:
     worst: int
 
     def kick(self, k: int, ours: bool = True) -> Kick:
+        """Kick ``k`` (angle-major order), with our Q or, ``ours=False``, theirs."""
         na = self.angles.shape[0]
         ns = self.distances.shape[0]
         assert 0 <= k < na * ns
@@ -83,6 +85,19 @@ class KickEvaluation:
     def opponent_kick(self) -> Kick:
         """The opponents' best kick: smallest Q (ties as for ours)."""
         return self.kick(self.worst, ours=False)
+
+
+_new_evaluation = maker(KickEvaluation)  # KickEvaluation(...), all fields positional, built faster
+
+
+def _evaluation(
+    z: Point, angles: np.ndarray, dists: np.ndarray, targets: np.ndarray, q_us: np.ndarray,
+    q_them: np.ndarray, outcomes: np.ndarray, best: int, worst: int,
+) -> KickEvaluation:
+    """A KickEvaluation whose arrays are read-only (shared, never copied, by its readers)."""
+    for a in (targets, q_us, q_them, outcomes):
+        a.setflags(write=False)
+    return _new_evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)
 
 
 @lru_cache(maxsize=64)
@@ -134,6 +149,7 @@ def aligned(
     theirs = value.at(z.x, z.y, 1)
     q_us = keep * ev.q_us + (1.0 - keep) * theirs
     best, _ = kernels.extreme_kicks(q_us, ev.q_them, ev.distances.shape[0], ev.distances)
+    q_us.setflags(write=False)
     return replace(ev, q_us=q_us, best=int(best))
 
 
@@ -195,8 +211,13 @@ def evaluate_kicks(
     g = value.grid
     hl, hw, hg = 0.5 * field.length, 0.5 * field.width, 0.5 * field.goal_width
     v0, v1 = value.own, value.opp
-    x0, y0 = float(g.xs[0]), float(g.ys[0])
+    x0, y0 = g.x0, g.y0
     block = params.block_radius
+    if block <= 0.0 and not params.scatter:  # the paper's kicks: one compiled call
+        targets, q_us, q_them, outcomes, best, worst = kernels.kick_table(
+            z.x, z.y, dists, angles, hl, hw, hg, v0, v1, x0, y0, g.dx, g.dy, own_xy, opp_xy,
+        )
+        return _evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)
 
     def values(d: np.ndarray, a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         t, qu, qt, o = kernels.kick_values(
@@ -214,4 +235,4 @@ def evaluate_kicks(
         q_us = _expected(pu, angles.shape[0], dists.shape[0])
         q_them = _expected(pt, angles.shape[0], dists.shape[0])
     best, worst = kernels.extreme_kicks(q_us, q_them, dists.shape[0], dists)
-    return KickEvaluation(z, angles, dists, targets, q_us, q_them, outcomes, int(best), int(worst))
+    return _evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)

@@ -42,7 +42,7 @@ class BallControlValue:
         """V(z, layer) by bilinear interpolation, clamped to the outermost centres."""
         g = self.grid
         v = self.own if layer == 0 else self.opp
-        return float(kernels.interp(v, g.xs[0], g.ys[0], g.dx, g.dy, x, y))
+        return float(kernels.interp(v, g.x0, g.y0, g.dx, g.dy, x, y))
 
 
 def control(x: float, y: float, own_xy: np.ndarray, opp_xy: np.ndarray) -> tuple[float, float]:

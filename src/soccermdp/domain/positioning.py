@@ -18,6 +18,7 @@ import numpy as np
 
 from soccermdp.domain import kernels
 from soccermdp.domain.config import FieldSpec
+from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point
 from soccermdp.domain.kicking import KickEvaluation
 from soccermdp.domain.mdp import BallControlValue
@@ -39,6 +40,10 @@ class PositioningChoice:
     mode: str  # "attack" (nearer x_max) or "defend" (nearer x_min)
     reach: float  # rho: how far the robot can get before the next kick
     candidates: int
+
+
+_choice = maker(PositioningChoice)  # built faster (fastnew), all fields positional
+_point = maker(Point)
 
 
 @lru_cache(maxsize=8)
@@ -96,13 +101,13 @@ def position_in_team(
     x, y, q, n = kernels.position_robot(
         own_xy, me, opp_xy, rho, field.half_length, field.half_width,
         _LATTICE, SEGMENT_SAMPLES, kicks.targets, kicks.q_us, kicks.q_them, kicks.outcomes,
-        kicks.best, kicks.worst, value.own, value.opp, g.xs[0], g.ys[0], g.dx, g.dy, p_now, TIE,
+        kicks.best, kicks.worst, value.own, value.opp, g.x0, g.y0, g.dx, g.dy, p_now, TIE,
     )
     t = kicks.targets
     d_max = math.hypot(x - t[kicks.best, 0], y - t[kicks.best, 1])
     d_min = math.hypot(x - t[kicks.worst, 0], y - t[kicks.worst, 1])
     mode = "attack" if d_max < d_min else "defend"
-    return PositioningChoice(Point(float(x), float(y)), float(q), mode, rho, int(n))
+    return _choice(_point(x, y), q, mode, rho, n)
 
 
 def position(

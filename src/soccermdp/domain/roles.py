@@ -56,9 +56,14 @@ def assign_roles(own: tuple[RobotState, ...], ball: Point) -> Roles:
             return Roles(by_id, None, ())
         return Roles(by_id, goalie, ())
     bx, by = ball.x, ball.y
-    kicker = min(field_players, key=lambda r: (math.hypot(r.pose.x - bx, r.pose.y - by), r.id))
+    kicker = field_players[0]
+    best = (math.hypot(kicker.pose.x - bx, kicker.pose.y - by), kicker.id)
+    for r in field_players[1:]:  # the min of (distance, id): a plain loop, no key function
+        key = (math.hypot(r.pose.x - bx, r.pose.y - by), r.id)
+        if key < best:
+            kicker, best = r, key
     by_id[kicker.id] = Role.KICKER
-    positioning = tuple(r for r in field_players if r is not kicker)
+    positioning = tuple([r for r in field_players if r is not kicker])
     for r in positioning:
         by_id[r.id] = Role.POSITIONING
     return Roles(by_id, kicker, positioning)

@@ -146,6 +146,18 @@ class Annotation:
     value: BallControlValue | None = field(default=None, compare=False, repr=False)
 
 
+def _frozen(a: np.ndarray, ndim: int) -> np.ndarray:
+    """``a`` as a read-only float64 array of ``ndim`` dimensions ((n, 2) or (n,)), copied if need be."""
+    if (
+        type(a) is np.ndarray and a.dtype == np.float64 and a.ndim == ndim
+        and not a.flags.writeable and (ndim == 1 or a.shape[1] == 2)
+    ):
+        return a
+    out = np.array(a, dtype=np.float64).reshape((-1, 2) if ndim == 2 else -1)
+    out.setflags(write=False)
+    return out
+
+
 class KickCandidates(Sequence[KickCandidate]):
     """Every evaluated kick as arrays, read as a sequence of :class:`KickCandidate`.
 
@@ -157,13 +169,12 @@ class KickCandidates(Sequence[KickCandidate]):
     __slots__ = ("_q", "_xy")
 
     def __init__(self, targets: np.ndarray, q: np.ndarray) -> None:
-        """``targets``: (n, 2) ideal targets; ``q``: (n,) values (both copied read-only)."""
-        xy = np.array(targets, dtype=np.float64).reshape(-1, 2)
-        qq = np.array(q, dtype=np.float64).reshape(-1)
+        """``targets``: (n, 2) ideal targets; ``q``: (n,) values (both copied read-only,
+        unless they already are read-only float arrays of those shapes: then shared)."""
+        xy = _frozen(targets, 2)
+        qq = _frozen(q, 1)
         if xy.shape[0] != qq.shape[0]:
             raise ValueError(f"{xy.shape[0]} targets but {qq.shape[0]} values")
-        xy.setflags(write=False)
-        qq.setflags(write=False)
         self._xy = xy
         self._q = qq
 
