@@ -68,23 +68,22 @@ def _clamp(preset: Preset, x: float, y: float) -> tuple[float, float]:
 
 #: Stands in for an unseen opponent team: penalised robots count for nothing.
 _NOBODY = (RobotState(-1, Pose(0.0, 0.0), penalised=True),)
-_NO_XY = np.zeros((0, 2))
-_NO_XY.setflags(write=False)
 _robot_state = maker(RobotState)
 
 
 def _team(
-    robots: Sequence[SeenRobot], hx: float, hy: float, key: str
-) -> tuple[tuple[RobotState, ...], np.ndarray]:
-    """The decision core's robots and their (n, 2) positions on the field, in one pass.
+    robots: Sequence[SeenRobot], hx: float, hy: float, key: str, xy: list[float]
+) -> tuple[tuple[RobotState, ...], int]:
+    """The decision core's robots, in one pass; their positions on the field appended to ``xy``.
 
     Clamps positions more than ``CLAMP_MARGIN`` off the field, and checks what
     :class:`Situation` checks (finite positions and headings, unique ids, at most one
-    goalie), so the situation can be built :meth:`~Situation.trusted`.
+    goalie), so the situation can be built :meth:`~Situation.trusted`.  Returns the
+    robots and how many of them are on the field (not penalised).
     """
     out: list[RobotState] = []
-    xy: list[float] = []
     goalies = 0
+    on = 0
     for k, r in enumerate(robots):
         p = r.pose
         x, y = p.x, p.y
@@ -103,15 +102,12 @@ def _team(
         if not r.penalised:
             xy.append(x)
             xy.append(y)
+            on += 1
     if goalies > 1:
         raise InputError(key, f"{goalies} robots are marked goalie; a team has at most one")
     if len({r.id for r in out}) != len(out):
         raise InputError(key, "duplicate robot numbers")
-    if not xy:
-        return tuple(out), _NO_XY
-    arr = np.array(xy).reshape(-1, 2)
-    arr.setflags(write=False)
-    return tuple(out), arr
+    return tuple(out), on
 
 
 def situation_of(perception: Perception, preset: Preset, ball: Point) -> Situation:
@@ -119,11 +115,12 @@ def situation_of(perception: Perception, preset: Preset, ball: Point) -> Situati
     f = preset.field
     hx = 0.5 * f.length + CLAMP_MARGIN
     hy = 0.5 * f.width + CLAMP_MARGIN
-    own, own_xy = _team((perception.me, *perception.teammates), hx, hy, "own")
-    if perception.opponents:
-        opp, opp_xy = _team(perception.opponents, hx, hy, "opp")
-    else:
-        opp, opp_xy = _NOBODY, _NO_XY
+    xy: list[float] = []
+    own, n_own = _team((perception.me, *perception.teammates), hx, hy, "own", xy)
+    opp, n_opp = _team(perception.opponents, hx, hy, "opp", xy) if perception.opponents else (_NOBODY, 0)
+    both = np.array(xy).reshape(n_own + n_opp, 2)  # one array, two read-only views
+    both.setflags(write=False)
+    own_xy, opp_xy = both[:n_own], both[n_own:]
     if not (-hx <= ball.x <= hx and -hy <= ball.y <= hy):
         if not (math.isfinite(ball.x) and math.isfinite(ball.y)):
             raise InputError("ball", f"coordinates must be finite numbers, got [{ball.x!r}, {ball.y!r}]")
@@ -233,9 +230,12 @@ class MdpBrain(TeamBrain):
         return ev.best
 
 
+_kick_candidate = maker(KickCandidate)
+_point = maker(Point)
+
+
 def _candidate(targets: np.ndarray, q: np.ndarray, k: int) -> KickCandidate:
-    x, y = targets[k].tolist()
-    return KickCandidate(Point(x, y), float(q[k]))
+    return _kick_candidate(_point(targets.item(k, 0), targets.item(k, 1)), q.item(k))
 
 
 def _candidates(d: Decision) -> KickCandidates:
