@@ -631,3 +631,33 @@ def kick_table(
     )
     best, worst = extreme_kicks(q_us, q_them, dists.shape[0], dists)
     return tgt, q_us, q_them, kind, best, worst
+
+
+@njit(cache=True)
+def aligned_q(
+    q_us: np.ndarray,
+    q_them: np.ndarray,
+    thetas: np.ndarray,
+    dists: np.ndarray,
+    phi: float,
+    t_opp: float,
+    align_time: float,
+    theirs: float,
+) -> tuple[np.ndarray, int]:
+    """Our kicks priced for lining up (``kicking.aligned``), and the best of them.
+
+    Kick ``k = a * len(dists) + s`` turns the kicker by ``|thetas[a] - phi|`` (wrapped to
+    [0, pi]), which takes ``tau = align_time * turn``; it keeps its Q with probability
+    ``t_opp / (t_opp + tau)`` (1 when tau = 0), else the value is ``theirs``.
+    """
+    ns = dists.shape[0]
+    out = np.empty(q_us.shape[0])
+    for a in range(thetas.shape[0]):
+        turn = abs((thetas[a] - phi + math.pi) % (2.0 * math.pi) - math.pi)
+        tau = align_time * turn
+        keep = t_opp / (t_opp + tau) if tau > 0.0 else 1.0
+        for s in range(ns):
+            k = a * ns + s
+            out[k] = keep * q_us[k] + (1.0 - keep) * theirs
+    best, _ = extreme_kicks(out, q_them, ns, dists)
+    return out, best

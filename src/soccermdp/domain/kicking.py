@@ -9,7 +9,7 @@ of the ideal target (MODEL.md, "The kicking decision").
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from enum import IntEnum
 from functools import lru_cache
 
@@ -141,16 +141,14 @@ def aligned(
     if align_time <= 0.0 or not math.isfinite(t_opp):  # no cost, or nobody to race
         return ev
     phi = math.atan2(z.y - kicker.y, z.x - kicker.x)
-    turn = np.abs(np.remainder(ev.angles - phi + math.pi, 2.0 * math.pi) - math.pi)
-    tau = align_time * np.repeat(turn, ev.distances.shape[0])
-    keep = np.ones_like(tau)
-    slow = tau > 0.0
-    keep[slow] = t_opp / (t_opp + tau[slow])
     theirs = value.at(z.x, z.y, 1)
-    q_us = keep * ev.q_us + (1.0 - keep) * theirs
-    best, _ = kernels.extreme_kicks(q_us, ev.q_them, ev.distances.shape[0], ev.distances)
+    q_us, best = kernels.aligned_q(
+        ev.q_us, ev.q_them, ev.angles, ev.distances, phi, t_opp, align_time, theirs
+    )
     q_us.setflags(write=False)
-    return replace(ev, q_us=q_us, best=int(best))
+    return _new_evaluation(
+        z, ev.angles, ev.distances, ev.targets, q_us, ev.q_them, ev.outcomes, best, ev.worst
+    )
 
 
 def clamp_ball(field: FieldSpec, ball: Point) -> Point:
