@@ -4,19 +4,10 @@ Only plain arrays and scalars cross this boundary; the typed objects live in
 the modules that call these.  Arrays of the ball-control value have shape
 ``(nx, ny)``: index ``[i, j]`` is the cell whose centre is ``(xs[i], ys[j])``.
 
-The solver is value iteration exactly as MODEL.md states it (Jacobi sweeps from
-a given start, stop when the largest change is below the tolerance).  What makes
-it fast is how one sweep takes the max and the min of ``E`` over every reach
-disk.  The disk is cut into one vertical span per column offset ``di`` (half
-height ``w(di)``).  Running extrema over each column are grown one row at a time
-(``w -> w + 1`` costs two comparisons per cell), and once they reach a span's
-height that span is folded in for all target columns at once, as one long
-contiguous loop over the flattened grid.  A sweep so costs
-``O(nx * ny * (w_max + n_di))`` instead of the ``O(nx * ny * disk area)`` of a
-footprint filter; the max and the min share the pass, and the max is skipped
-in columns where every cell reaches the opponents' goal (value fixed at
-+gamma), the min where every cell reaches the own goal.  Max and min are
-exact, so the iterates are bit for bit those of plain value iteration.
+Here: the race to a point (``nearest``, ``split``, ``control_grid``), bilinear
+interpolation, the kick table (every kick's target, Q and outcome, the best
+ones, blocked and lined-up kicks) and the positioning candidates with their Q.
+The solver of the MDP itself is :mod:`soccermdp.domain.solver`.
 """
 
 from __future__ import annotations

@@ -104,3 +104,30 @@ def test_copies_of_one_match_are_flagged_and_distinct_matches_are_not(
     code = main(["report", str(tmp_path / "copies.db"), "-o", str(tmp_path / "c2")])
     assert code == 0
     assert "10 matches but only 2 distinct" in capsys.readouterr().err
+
+
+def test_a_file_of_several_versions_is_flagged(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """A tournament resumed after an upgrade mixes engines: the report says so, once."""
+    cfg = config(teams=("chaser", "priority"), matches=4)
+
+    def record(db: Path, versions: tuple[str, ...]) -> None:
+        store = ResultsStore.open(db, cfg)
+        for t in schedule(cfg):
+            stats = MatchStats(TeamStats(1, 3, 8, 1, 0.5), TeamStats(1, 2, 8, 1, 0.5), 100)
+            v = versions[t.index % len(versions)]
+            store.add(MatchRecord(t, (1, 1), 400.0 + t.index, stats, v, 1.0, "h:1"))
+        store.close()
+
+    settings = ReportSettings(seed=0, resamples=200, rating_resamples=20)
+    record(tmp_path / "mixed.db", ("0.1.0", "0.2.0"))
+    rep = write_report(tmp_path / "mixed.db", tmp_path / "m", settings)
+    assert rep.versions == ("0.1.0", "0.2.0")
+    assert "**Several soccermdp versions.**" in (tmp_path / "m" / "summary.md").read_text()
+    assert main(["report", str(tmp_path / "mixed.db"), "-o", str(tmp_path / "m2")]) == 0
+    assert "several soccermdp versions (0.1.0, 0.2.0)" in capsys.readouterr().err
+    record(tmp_path / "one.db", ("0.2.0",))
+    rep = write_report(tmp_path / "one.db", tmp_path / "o", settings)
+    assert rep.versions == ("0.2.0",)
+    assert "Several" not in (tmp_path / "o" / "summary.md").read_text()
+    assert main(["report", str(tmp_path / "one.db"), "-o", str(tmp_path / "o2")]) == 0
+    assert "versions" not in capsys.readouterr().err

@@ -76,6 +76,12 @@ def cmd_report(args: argparse.Namespace) -> int:
             f"report: {len(rep.tournament.matches)} matches, {len(rep.pairings)} pairings; "
             f"top rating {best.team} {best.rating:+.0f}; wrote {os.path.join(args.out_dir, 'summary.md')}"
         )
+    if len(rep.versions) > 1:
+        print(
+            "report: warning: the file holds matches of several soccermdp versions "
+            f"({', '.join(rep.versions)}); they can play the same seed differently",
+            file=sys.stderr,
+        )
     for a, b, n, k in rep.repeated:
         print(
             f"report: warning: {a} vs {b}: {n} matches but only {k} distinct (the others are copies; "

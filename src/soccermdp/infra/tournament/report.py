@@ -61,6 +61,11 @@ class Report:
     #: (a, b, matches, distinct) for every pairing some of whose matches are exact copies.
     repeated: tuple[tuple[str, str, int, int], ...] = ()
 
+    @property
+    def versions(self) -> tuple[str, ...]:
+        """The soccermdp versions that played the file's matches, sorted."""
+        return tuple(sorted({m.package_version for m in self.tournament.matches}))
+
 
 def build_report(results: StoredTournament, settings: ReportSettings) -> Report:
     """All the numbers of the report (no files written)."""
@@ -154,7 +159,7 @@ def _markdown(rep: Report) -> str:
     o = cfg.options
     n = len(rep.tournament.matches)
     pct = f"{100 * rep.settings.level:g} %"
-    versions = ", ".join(sorted({m.package_version for m in rep.tournament.matches}))
+    versions = ", ".join(rep.versions)
     out = [
         "# Tournament report",
         "",
@@ -182,6 +187,13 @@ def _markdown(rep: Report) -> str:
             f"| {p.a} vs {p.b} | {p.matches} | {p.wins} | {p.draws} | {p.losses} | {p.goals_for} | "
             f"{p.goals_against} | {ci.estimate:+.2f} | [{ci.low:+.2f}, {ci.high:+.2f}] |"
         )
+    if len(rep.versions) > 1:
+        out += [
+            "",
+            f"**Several soccermdp versions.** The file holds matches played by {', '.join(rep.versions)} "
+            "(a tournament resumed after an upgrade): a version can play the same seed differently "
+            "(`CHANGELOG.md`), so the pairings mix two engines.",
+        ]
     if rep.repeated:
         out += [
             "",
