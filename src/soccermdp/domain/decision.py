@@ -35,8 +35,15 @@ class Decision:
 _decision = maker(Decision)  # Decision(...), all fields positional, built faster (fastnew)
 
 
-def decide(situation: Situation, start: BallControlValue | None = None) -> Decision:
-    """Solve the ball-control MDP and take every decision of MODEL.md."""
+def decide(
+    situation: Situation, start: BallControlValue | None = None, positioning_for: int | None = None
+) -> Decision:
+    """Solve the ball-control MDP and take every decision of MODEL.md.
+
+    ``positioning_for``: a robot that acts on its own decision only needs its own
+    positioning target; with its id, ``positioning`` holds that robot's entry alone (if it
+    is a positioning robot), every other decision unchanged.
+    """
     f, params = situation.field, situation.params
     grid = grid_for(f, params)
     own_xy, opp_xy = situation.own_xy, situation.opp_xy
@@ -57,6 +64,8 @@ def decide(situation: Situation, start: BallControlValue | None = None) -> Decis
         row = {r.id: k for k, r in enumerate(r for r in situation.own if not r.penalised)}
         weight = float(p_now) if params.opponent_term else 1.0
         for r in roles.positioning:
+            if positioning_for is not None and r.id != positioning_for:
+                continue
             rho = reach(d_kick, d_opp, situation.speed_of(r), kicker_speed, params.min_reach)
             positioning[r.id] = position_in_team(f, value, kicks, own_xy, row[r.id], rho, weight, opp_xy)
     return _decision(situation, roles, value, kicks, positioning, float(p_now))
@@ -69,7 +78,8 @@ class DecisionMaker:
         self.warm_start = warm_start
         self._last: BallControlValue | None = None
 
-    def decide(self, situation: Situation) -> Decision:
-        d = decide(situation, self._last if self.warm_start else None)
+    def decide(self, situation: Situation, positioning_for: int | None = None) -> Decision:
+        """:func:`decide`, warm-started from the previous call's value."""
+        d = decide(situation, self._last if self.warm_start else None, positioning_for)
         self._last = d.value
         return d

@@ -162,11 +162,11 @@ class MdpBrain(TeamBrain):
         if self._guarding(perception, on_field):
             act = keep_goal(perception, self.body, self.field, on_field, None, self.max_kick)
             return act.command, Annotation("G", positioning_target=act.target, mode="guard")
-        d = self.maker.decide(situation_of(perception, self.preset, ball))
+        me = perception.me.number
+        d = self.maker.decide(situation_of(perception, self.preset, ball), positioning_for=me)
         self.last_decision = d
         ev = d.kicks
         b = ev.ball
-        me = perception.me.number
         role = d.roles.by_id.get(me, Role.POSITIONING)
         best = _candidate(ev.targets, ev.q_us, ev.best)
         opp_kick = _candidate(ev.targets, ev.q_them, ev.worst)
