@@ -1,11 +1,14 @@
-"""decide(): asking for one robot's positioning changes nothing else."""
+"""decide(): its one-call fast path, and asking for one robot's positioning, change nothing."""
 
 from __future__ import annotations
 
 import numpy as np
 from hypothesis import given, settings
 
+from soccermdp.domain import kernels, mdp
 from soccermdp.domain.decision import DecisionMaker, decide
+from soccermdp.domain.grid import grid_for
+from soccermdp.domain.kicking import evaluate_kicks
 from tests import strategies as strat
 
 
@@ -39,3 +42,28 @@ def test_the_maker_passes_positioning_for_on() -> None:
     assert set(whole.positioning) == {3}  # 2 kicks, 3 positions
     assert DecisionMaker().decide(s, positioning_for=2).positioning == {}
     assert DecisionMaker().decide(s, positioning_for=3).positioning == whole.positioning
+
+
+@settings(max_examples=40, deadline=None)
+@given(strat.situations())
+def test_the_one_call_path_gives_the_numbers_of_the_separate_steps(c: strat.Case) -> None:
+    """decide's compiled solve-and-kick equals mdp.solve, evaluate_kicks and the distances, bit for bit."""
+    s = strat.to_situation(c)
+    start = mdp.solve(grid_for(s.field, s.params), s.own_xy, s.opp_xy, s.params.gamma)  # a warm start too
+    for warm in (None, start):
+        d = decide(s, warm)
+        g = grid_for(s.field, s.params)
+        v = mdp.solve(g, s.own_xy, s.opp_xy, s.params.gamma, warm)
+        ev = evaluate_kicks(s.field, s.params, v, s.ball, s.own_xy, s.opp_xy)
+        assert np.array_equal(d.value.own, v.own)
+        assert np.array_equal(d.value.opp, v.opp)
+        assert d.value.policy is not None
+        assert v.policy is not None
+        assert np.array_equal(d.value.policy, v.policy)
+        assert (d.value.iterations, d.value.passes, d.value.residual) == (v.iterations, v.passes, v.residual)
+        for name in ("targets", "q_us", "q_them", "outcomes", "angles", "distances"):
+            assert np.array_equal(getattr(d.kicks, name), getattr(ev, name)), name
+        assert (d.kicks.ball, d.kicks.best, d.kicks.worst) == (ev.ball, ev.best, ev.worst)
+        z = ev.ball
+        p_now, _ = kernels.split(kernels.nearest(s.own_xy, z.x, z.y), kernels.nearest(s.opp_xy, z.x, z.y))
+        assert d.p_now == p_now

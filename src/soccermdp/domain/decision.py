@@ -9,10 +9,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from soccermdp.domain import kernels, mdp
+from soccermdp.domain import kernels, mdp, solver
+from soccermdp.domain.config import VALUE_TOLERANCE
 from soccermdp.domain.fastnew import maker
-from soccermdp.domain.grid import grid_for
-from soccermdp.domain.kicking import KickEvaluation, aligned, evaluate_kicks
+from soccermdp.domain.grid import Grid, grid_for
+from soccermdp.domain.kicking import (
+    KickEvaluation,
+    aligned,
+    clamp_ball,
+    evaluate_kicks,
+    kick_evaluation,
+    kick_set_of,
+)
 from soccermdp.domain.mdp import BallControlValue
 from soccermdp.domain.positioning import PositioningChoice, position_in_team, reach
 from soccermdp.domain.roles import Roles, assign_roles
@@ -47,12 +55,16 @@ def decide(
     f, params = situation.field, situation.params
     grid = grid_for(f, params)
     own_xy, opp_xy = situation.own_xy, situation.opp_xy
-    value = mdp.solve(grid, own_xy, opp_xy, params.gamma, start)
-    kicks = evaluate_kicks(f, params, value, situation.ball, own_xy, opp_xy)
+    if params.block_radius <= 0.0 and not params.scatter:  # the paper's kicks: one compiled call
+        value, kicks, d_own, d_opp = _solve_and_kick(situation, grid, start)
+    else:
+        value = mdp.solve(grid, own_xy, opp_xy, params.gamma, start)
+        kicks = evaluate_kicks(f, params, value, situation.ball, own_xy, opp_xy)
+        z = kicks.ball
+        d_own, d_opp = kernels.nearest(own_xy, z.x, z.y), kernels.nearest(opp_xy, z.x, z.y)
     ball = kicks.ball  # clamped onto the field
     roles = assign_roles(situation.own, ball)
-    d_opp = float(kernels.nearest(opp_xy, ball.x, ball.y))
-    p_now, _ = kernels.split(kernels.nearest(own_xy, ball.x, ball.y), d_opp)
+    p_now, _ = kernels.split(d_own, d_opp)
     if params.align_time > 0.0 and roles.kicker is not None:  # our kicks as our kicker can take them
         at = roles.kicker.pose.point
         kicks = aligned(kicks, value, at, d_opp / situation.robot_speed, params.align_time)
@@ -69,6 +81,31 @@ def decide(
             rho = reach(d_kick, d_opp, situation.speed_of(r), kicker_speed, params.min_reach)
             positioning[r.id] = position_in_team(f, value, kicks, own_xy, row[r.id], rho, weight, opp_xy)
     return _decision(situation, roles, value, kicks, positioning, float(p_now))
+
+
+def _solve_and_kick(
+    situation: Situation, grid: Grid, start: BallControlValue | None
+) -> tuple[BallControlValue, KickEvaluation, float, float]:
+    """``mdp.solve``, ``evaluate_kicks`` and both teams' distances to the ball, in one
+    compiled call (:func:`soccermdp.domain.solver.solve_and_kick`): the same numbers as
+    the three separate steps, with less call overhead (tests/domain/test_decision.py)."""
+    f, params = situation.field, situation.params
+    z = clamp_ball(f, situation.ball)
+    angles, dists = kick_set_of(params)
+    gamma, tol = params.gamma, VALUE_TOLERANCE
+    v0, v1, policy = mdp.start_arrays(grid, start)
+    sweeps, passes, residual, targets, q_us, q_them, outcomes, best, worst, d_own, d_opp = (
+        solver.solve_and_kick(
+            grid.xs, grid.ys, situation.own_xy, situation.opp_xy, grid.goal_for, grid.goal_against,
+            grid.span_di, grid.span_w, grid.imax_hi, grid.imin_lo, gamma, tol,
+            mdp.max_sweeps(gamma, tol), v0, v1, policy, solver.ROUNDS, solver.PASSES, solver.PASS_TOL,
+            z.x, z.y, dists, angles, 0.5 * f.length, 0.5 * f.width, 0.5 * f.goal_width,
+            grid.x0, grid.y0, grid.dx, grid.dy,
+        )
+    )
+    value = mdp.value_of(grid, v0, v1, policy, sweeps, residual, passes)
+    kicks = kick_evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)
+    return value, kicks, d_own, d_opp
 
 
 class DecisionMaker:

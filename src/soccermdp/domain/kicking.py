@@ -90,11 +90,11 @@ class KickEvaluation:
 _new_evaluation = maker(KickEvaluation)  # KickEvaluation(...), all fields positional, built faster
 
 
-def _evaluation(
+def kick_evaluation(
     z: Point, angles: np.ndarray, dists: np.ndarray, targets: np.ndarray, q_us: np.ndarray,
     q_them: np.ndarray, outcomes: np.ndarray, best: int, worst: int,
 ) -> KickEvaluation:
-    """A KickEvaluation whose arrays are read-only (shared, never copied, by its readers)."""
+    """A KickEvaluation of fresh arrays, made read-only (shared, never copied, by its readers)."""
     for a in (targets, q_us, q_them, outcomes):
         a.setflags(write=False)
     return _new_evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)
@@ -113,7 +113,7 @@ def kick_set(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
 _last_set: tuple[DecisionParams, tuple[np.ndarray, np.ndarray]] | None = None
 
 
-def _kick_set_of(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
+def kick_set_of(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
     """:func:`kick_set`, remembering the last params object (hashing it costs more than the rest)."""
     global _last_set
     last = _last_set
@@ -205,7 +205,7 @@ def evaluate_kicks(
     Targets and outcomes stay the ideal, unblocked ones.
     """
     z = clamp_ball(field, ball)
-    angles, dists = _kick_set_of(params)
+    angles, dists = kick_set_of(params)
     g = value.grid
     hl, hw, hg = 0.5 * field.length, 0.5 * field.width, 0.5 * field.goal_width
     v0, v1 = value.own, value.opp
@@ -215,7 +215,7 @@ def evaluate_kicks(
         targets, q_us, q_them, outcomes, best, worst = kernels.kick_table(
             z.x, z.y, dists, angles, hl, hw, hg, v0, v1, x0, y0, g.dx, g.dy, own_xy, opp_xy,
         )
-        return _evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)
+        return kick_evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)
 
     def values(d: np.ndarray, a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         t, qu, qt, o = kernels.kick_values(
@@ -233,4 +233,4 @@ def evaluate_kicks(
         q_us = _expected(pu, angles.shape[0], dists.shape[0])
         q_them = _expected(pt, angles.shape[0], dists.shape[0])
     best, worst = kernels.extreme_kicks(q_us, q_them, dists.shape[0], dists)
-    return _evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)
+    return kick_evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)

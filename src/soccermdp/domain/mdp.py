@@ -75,20 +75,32 @@ def solve(
     ``rounds``: full sweeps with policy evaluation in between (0: plain value
     iteration, MODEL.md's sweeps one after the other); see :mod:`soccermdp.domain.solver`.
     """
-    if start is not None and start.grid is grid:
-        v0 = start.own.copy()
-        v1 = start.opp.copy()
-        known = start.policy
-    else:
-        v0 = np.zeros(grid.shape)
-        v1 = np.zeros(grid.shape)
-        known = None
-    policy = np.zeros((2, *grid.shape), dtype=np.int64) if known is None else known.copy()
+    v0, v1, policy = start_arrays(grid, start)
     sweeps, passes, residual = solver.solve(
         grid.xs, grid.ys, own_xy, opp_xy, grid.goal_for, grid.goal_against, grid.span_di,
         grid.span_w, grid.imax_hi, grid.imin_lo, gamma, tol, max_sweeps(gamma, tol, rounds),
         v0, v1, policy, rounds, solver.PASSES, solver.PASS_TOL,
     )
+    return value_of(grid, v0, v1, policy, sweeps, residual, passes)
+
+
+def start_arrays(grid: Grid, start: BallControlValue | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Fresh (v0, v1, policy) for the solver to work on: copies of ``start``'s if it is of
+    ``grid``, else zeros (the policy's zeros are only hints: the solver checks them)."""
+    if start is not None and start.grid is grid:
+        policy = start.policy
+        return (
+            start.own.copy(),
+            start.opp.copy(),
+            np.zeros((2, *grid.shape), dtype=np.int64) if policy is None else policy.copy(),
+        )
+    return np.zeros(grid.shape), np.zeros(grid.shape), np.zeros((2, *grid.shape), dtype=np.int64)
+
+
+def value_of(
+    grid: Grid, v0: np.ndarray, v1: np.ndarray, policy: np.ndarray, sweeps: int, residual: float, passes: int
+) -> BallControlValue:
+    """The solver's result as a value (its arrays made read-only)."""
     v0.setflags(write=False)
     v1.setflags(write=False)
     policy.setflags(write=False)

@@ -41,7 +41,7 @@ import math
 import numpy as np
 from numba import njit
 
-from soccermdp.domain.kernels import control_grid
+from soccermdp.domain.kernels import control_grid, kick_table, nearest
 
 # numba's own typing of these kernels is the contract; mypy sees plain functions.
 
@@ -330,3 +330,56 @@ def solve(
                 if _evaluate(pf, qf, gff, gaf, p0f, p1f, v0f, v1f, gamma) < pass_tol * tol:
                     break
     return sweeps, evaluations, change
+
+
+@njit(cache=True)
+def solve_and_kick(
+    xs: np.ndarray,
+    ys: np.ndarray,
+    own: np.ndarray,
+    opp: np.ndarray,
+    goal_for: np.ndarray,
+    goal_against: np.ndarray,
+    span_di: np.ndarray,
+    span_w: np.ndarray,
+    imax_hi: int,
+    imin_lo: int,
+    gamma: float,
+    tol: float,
+    max_iter: int,
+    v0: np.ndarray,
+    v1: np.ndarray,
+    policy: np.ndarray,
+    rounds: int,
+    passes: int,
+    pass_tol: float,
+    bx: float,
+    by: float,
+    dists: np.ndarray,
+    thetas: np.ndarray,
+    half_length: float,
+    half_width: float,
+    half_goal: float,
+    x0: float,
+    y0: float,
+    dx: float,
+    dy: float,
+) -> tuple[int, int, float, np.ndarray, np.ndarray, np.ndarray, np.ndarray, int, int, float, float]:
+    """:func:`solve`, then the kick table from (bx, by) on its value, then both teams'
+    distances to the ball: what every decision needs first, in one call.
+
+    Returns (sweeps, passes, change) of the solve, then :func:`kernels.kick_table`'s six
+    results (the grid's first centre ``x0``, ``y0`` and cell size ``dx``, ``dy`` for the
+    interpolation), then the nearest own and opponent distances to the ball.  The numbers
+    are those of the separate calls (the same compiled code, in the same order).
+    """
+    sweeps, evaluations, change = solve(
+        xs, ys, own, opp, goal_for, goal_against, span_di, span_w, imax_hi, imin_lo, gamma, tol,
+        max_iter, v0, v1, policy, rounds, passes, pass_tol,
+    )
+    tgt, q_us, q_them, kind, best, worst = kick_table(
+        bx, by, dists, thetas, half_length, half_width, half_goal, v0, v1, x0, y0, dx, dy, own, opp
+    )
+    d_own = nearest(own, bx, by)
+    d_opp = nearest(opp, bx, by)
+    return sweeps, evaluations, change, tgt, q_us, q_them, kind, best, worst, d_own, d_opp
