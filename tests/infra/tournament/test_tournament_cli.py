@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import io
 import shlex
+import sqlite3
 import subprocess
 from collections import Counter
 from pathlib import Path
 
 import pytest
 
+from soccermdp import __version__
 from soccermdp.domain.sim.types import Side
 from soccermdp.infra.cli import build_parser, main
 from soccermdp.infra.match_cli import play
@@ -140,3 +142,20 @@ def test_team_lists_keep_multi_key_variants_whole(text: str, names: tuple[str, .
 def test_a_key_value_without_a_variant_is_an_unknown_team(capsys: pytest.CaptureFixture[str]) -> None:
     err = tournament_error(capsys, "--teams", "chaser,gamma=0.8", "--matches", "2", "--out", "x.db")
     assert "gamma=0.8" in err
+
+
+def test_resuming_a_file_of_another_version_warns(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "r.db"
+    argv = ["tournament", "--teams", "chaser,priority", "--duration", "10", "--matches", "2",
+            "--out", str(out), "--quiet", "--workers", "1"]
+    assert main(argv) == 0
+    assert "warning" not in capsys.readouterr().err
+    con = sqlite3.connect(out)  # as if an older soccermdp had played the file's matches, and stopped early
+    con.execute("UPDATE matches SET package_version = '0.0.1'")
+    con.execute("DELETE FROM matches WHERE match_index = 1")
+    con.commit()
+    con.close()
+    assert main(argv) == 0
+    err = capsys.readouterr().err
+    assert f"holds matches played by soccermdp 0.0.1; this is {__version__}" in err
+    assert len(rows(out)) == 2

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TextIO
 
+from soccermdp import __version__
 from soccermdp.infra.tournament.adapter import MatchRecord, check_options, check_teams
 from soccermdp.infra.tournament.executors import DaskPool, Executor, LocalPool, MatchFailure
 from soccermdp.infra.tournament.plan import MatchTask, TournamentConfig, schedule
@@ -104,6 +105,13 @@ def _play(
         return RunSummary(len(tasks), already, 0, (), 0.0, example)
     resumed = f", {already} already in {out}" if already else ""
     say(f"{head}{resumed}; playing {len(todo)} on {executor.description}")
+    others = sorted(store.versions() - {__version__})
+    if others:  # a resume after an upgrade: the report flags the mix too
+        print(
+            f"tournament: warning: {out} holds matches played by soccermdp {', '.join(others)}; "
+            f"this is {__version__}, which may play the same seed differently (CHANGELOG.md)",
+            file=err,
+        )
     if isinstance(executor, LocalPool):
         executor.on_retry = lambda m: say(f"tournament: {m}")
     show_bar = settings.progress if settings.progress is not None else err.isatty()

@@ -172,6 +172,11 @@ class ResultsStore:
         rows = self._con.execute("SELECT team_a, team_b, match_index FROM matches").fetchall()
         return {(str(a), str(b), int(k)) for a, b, k in rows}
 
+    def versions(self) -> set[str]:
+        """The soccermdp versions that played the matches recorded so far."""
+        rows = self._con.execute("SELECT DISTINCT package_version FROM matches").fetchall()
+        return {str(v) for (v,) in rows}
+
     def add(self, r: MatchRecord) -> bool:
         """Record one match (its own transaction); False if it was already there."""
         t = r.task
