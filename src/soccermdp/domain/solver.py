@@ -13,8 +13,8 @@ in for all target columns at once, one long contiguous loop over the flattened
 grid: ``O(nx * ny * (w_max + n_di))`` per sweep instead of the
 ``O(nx * ny * disk area)`` of a footprint filter.  The max is skipped in columns
 where every cell reaches the opponents' goal (value fixed at +gamma), the min
-where every cell reaches the own goal.  The sweep also records *where* each
-extremum was found: the greedy policies of both teams.
+where every cell reaches the own goal.  Max and min are exact: the sweep's values
+are bit for bit those of a brute-force backup.
 
 **Fewer sweeps** (modified policy iteration, Puterman & Shin 1978): after a
 sweep that has not converged, the greedy policies of that sweep are evaluated
@@ -25,9 +25,9 @@ first step is always a full sweep and the stopping rule is unchanged: the
 answer is the result of a full sweep whose largest change is below the
 tolerance, so it lies within ``gamma / (1 - gamma)`` of that change of the
 fixed point, as plain value iteration's does, and a start that is already
-converged is recognised in one sweep.  The greedy policies are read off the
-sweep's extrema (:func:`_repair`), looking first where the previous solve's
-policies point.  Policy evaluation of a max-min game is not guaranteed to
+converged is recognised in one sweep.  The greedy policies (where each cell's
+extremum lies) are read off after the sweep (:func:`_repair`), looking first
+where the previous policies point.  Policy evaluation of a max-min game is not guaranteed to
 converge on its own, so after ``rounds`` sweeps the solver falls back to plain
 value iteration, which does.  Warm-started in play, a solve takes 3-4 sweeps
 and ~15 passes where plain value iteration takes ~20 sweeps
