@@ -211,11 +211,6 @@ def evaluate_kicks(
     v0, v1 = value.own, value.opp
     x0, y0 = g.x0, g.y0
     block = params.block_radius
-    if block <= 0.0 and not params.scatter:  # the paper's kicks: one compiled call
-        targets, q_us, q_them, outcomes, best, worst = kernels.kick_table(
-            z.x, z.y, dists, angles, hl, hw, hg, v0, v1, x0, y0, g.dx, g.dy, own_xy, opp_xy,
-        )
-        return kick_evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)
 
     def values(d: np.ndarray, a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         t, qu, qt, o = kernels.kick_values(

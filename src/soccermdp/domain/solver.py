@@ -41,7 +41,7 @@ import math
 import numpy as np
 from numba import njit
 
-from soccermdp.domain.kernels import control_grid, kick_table, nearest
+from soccermdp.domain.kernels import control_grid, extreme_kicks, kick_values, nearest
 
 # numba's own typing of these kernels is the contract; mypy sees plain functions.
 
@@ -368,18 +368,20 @@ def solve_and_kick(
     """:func:`solve`, then the kick table from (bx, by) on its value, then both teams'
     distances to the ball: what every decision needs first, in one call.
 
-    Returns (sweeps, passes, change) of the solve, then :func:`kernels.kick_table`'s six
-    results (the grid's first centre ``x0``, ``y0`` and cell size ``dx``, ``dy`` for the
-    interpolation), then the nearest own and opponent distances to the ball.  The numbers
+    Returns (sweeps, passes, change) of the solve, then the kick table of
+    :func:`kernels.kick_values` (the grid's first centre ``x0``, ``y0`` and cell size
+    ``dx``, ``dy`` for the interpolation) with its best and worst kick
+    (:func:`kernels.extreme_kicks`), then the nearest own and opponent distances to the ball.  The numbers
     are those of the separate calls (the same compiled code, in the same order).
     """
     sweeps, evaluations, change = solve(
         xs, ys, own, opp, goal_for, goal_against, span_di, span_w, imax_hi, imin_lo, gamma, tol,
         max_iter, v0, v1, policy, rounds, passes, pass_tol,
     )
-    tgt, q_us, q_them, kind, best, worst = kick_table(
+    tgt, q_us, q_them, kind = kick_values(
         bx, by, dists, thetas, half_length, half_width, half_goal, v0, v1, x0, y0, dx, dy, own, opp
     )
+    best, worst = extreme_kicks(q_us, q_them, dists.shape[0], dists)
     d_own = nearest(own, bx, by)
     d_opp = nearest(opp, bx, by)
     return sweeps, evaluations, change, tgt, q_us, q_them, kind, best, worst, d_own, d_opp
