@@ -6,6 +6,7 @@ Always in the deciding team's frame (see :mod:`soccermdp.domain.frame`).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from dataclasses import field as dc_field
 
@@ -58,7 +59,6 @@ class Situation:
         for team, robots in (("own", self.own), ("opp", self.opp)):
             if not robots:
                 raise InputError(team, "the team is empty")
-            goalies = 0
             xy: list[float] = []
             for k, r in enumerate(robots):
                 p = r.pose
@@ -66,22 +66,13 @@ class Situation:
                 if not (-lim_x <= x <= lim_x and -lim_y <= y <= lim_y):
                     _check_point(f"{team}[{k}].pose", x, y, f)
                 if not isfinite(p.theta):
-                    raise InputError(f"{team}[{k}].pose", "heading must be a finite number")
+                    raise bad_heading(f"{team}[{k}].pose")
                 if r.speed is not None and (not isfinite(r.speed) or r.speed <= 0.0):
                     raise InputError(f"{team}[{k}].speed", f"must be a finite number > 0, got {r.speed!r}")
-                if r.goalie:
-                    goalies += 1
                 if not r.penalised:
                     xy.append(x)
                     xy.append(y)
-            if len({r.id for r in robots}) != len(robots):
-                seen: set[int] = set()
-                for k, r in enumerate(robots):
-                    if r.id in seen:
-                        raise InputError(f"{team}[{k}].id", f"duplicate robot id {r.id}")
-                    seen.add(r.id)
-            if goalies > 1:
-                raise InputError(team, f"{goalies} robots are marked goalie; a team has at most one")
+            check_roster(team, robots)
             arr = np.array(xy, dtype=np.float64).reshape(-1, 2)
             arr.setflags(write=False)
             object.__setattr__(self, "_own_xy" if team == "own" else "_opp_xy", arr)
@@ -114,8 +105,9 @@ class Situation:
         """A situation whose caller has established every check of ``__post_init__``.
 
         For the decision loop of a team (ten times a second per robot), which builds
-        its situations from a perception it has already clamped and checked in the
-        same pass that builds the position arrays (:func:`soccermdp.domain.teams.mdp.situation_of`):
+        its situations from a perception it has already clamped and checked (with
+        :func:`check_finite`, :func:`bad_heading`, :func:`check_roster`) in the same pass
+        that builds the position arrays (:func:`soccermdp.domain.teams.mdp.situation_of`):
         checking again here was a tenth of a robot's thinking.  The object is the
         same as the validating constructor's (frozen, same fields); ``own_xy`` /
         ``opp_xy`` are the (n, 2) positions of the robots not penalised, read-only.
@@ -128,9 +120,32 @@ class Situation:
         return s
 
 
-def _check_point(key: str, x: float, y: float, f: FieldSpec) -> None:
+def check_finite(key: str, x: float, y: float) -> None:
+    """Refuses a position that is not two finite numbers."""
     if not (math.isfinite(x) and math.isfinite(y)):
         raise InputError(key, f"coordinates must be finite numbers, got [{x!r}, {y!r}]")
+
+
+def bad_heading(key: str) -> InputError:
+    """The refusal of a heading that is not a finite number."""
+    return InputError(key, "heading must be a finite number")
+
+
+def check_roster(team: str, robots: Sequence[RobotState]) -> None:
+    """Refuses a team with two robots of one id, or with more than one goalie."""
+    if len({r.id for r in robots}) != len(robots):
+        seen: set[int] = set()
+        for k, r in enumerate(robots):
+            if r.id in seen:
+                raise InputError(f"{team}[{k}].id", f"duplicate robot id {r.id}")
+            seen.add(r.id)
+    goalies = sum(1 for r in robots if r.goalie)
+    if goalies > 1:
+        raise InputError(team, f"{goalies} robots are marked goalie; a team has at most one")
+
+
+def _check_point(key: str, x: float, y: float, f: FieldSpec) -> None:
+    check_finite(key, x, y)
     if not f.contains(x, y, OUTSIDE_MARGIN):
         raise InputError(
             key,

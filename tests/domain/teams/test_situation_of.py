@@ -8,6 +8,7 @@ unchecked (:meth:`Situation.trusted`); these tests hold it to what
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -16,6 +17,7 @@ from hypothesis import strategies as st
 
 from soccermdp.domain.config import preset
 from soccermdp.domain.frame import Point, Pose
+from soccermdp.domain.sim.types import SeenRobot
 from soccermdp.domain.situation import RobotState, Situation
 from soccermdp.domain.teams.mdp import CLAMP_MARGIN, situation_of
 from soccermdp.errors import InputError
@@ -73,8 +75,8 @@ def test_equals_the_validated_situation(me: Pose, mates: list[Pose], opps: list[
         (Pose(math.nan, 0.0), [], [(1, Pose(1.0, 0.0))], "own[0].pose"),
         (Pose(0.0, 0.0, math.inf), [], [(1, Pose(1.0, 0.0))], "own[0].pose"),
         (Pose(0.0, 0.0), [], [(1, Pose(1.0, math.nan))], "opp[0].pose"),
-        (Pose(0.0, 0.0), [(2, Pose(1.0, 1.0))], [(1, Pose(1.0, 0.0))], "own"),  # number 2 twice
-        (Pose(0.0, 0.0), [], [(1, Pose(1.0, 0.0)), (1, Pose(2.0, 0.0))], "opp"),  # two goalies
+        (Pose(0.0, 0.0), [(2, Pose(1.0, 1.0))], [(1, Pose(1.0, 0.0))], "own[1].id"),  # number 2 twice
+        (Pose(0.0, 0.0), [], [(1, Pose(1.0, 0.0)), (1, Pose(2.0, 0.0))], "opp[1].id"),  # number 1 twice
     ],
 )
 def test_refuses_what_the_situation_refuses(
@@ -84,6 +86,15 @@ def test_refuses_what_the_situation_refuses(
     with pytest.raises(InputError) as e:
         situation_of(per, P, Point(0.0, 0.0))
     assert e.value.key == key
+
+
+def test_two_goalies_are_refused() -> None:
+    per = perception(Pose(0.0, 0.0), Point(0.0, 0.0), [], [(1, Pose(1.0, 0.0))])
+    per = replace(per, opponents=(*per.opponents, SeenRobot(3, Pose(2.0, 0.0), goalie=True)))
+    with pytest.raises(InputError) as e:
+        situation_of(per, P, Point(0.0, 0.0))
+    assert e.value.key == "opp"
+    assert "2 robots are marked goalie" in e.value.problem
 
 
 def test_a_nan_ball_is_refused() -> None:

@@ -43,7 +43,7 @@ from soccermdp.domain.sim.types import (
     RobotCommand,
     SeenRobot,
 )
-from soccermdp.domain.situation import RobotState, Situation
+from soccermdp.domain.situation import RobotState, Situation, bad_heading, check_finite, check_roster
 from soccermdp.domain.skills.goalie import keep_goal, should_clear
 from soccermdp.domain.skills.goto import go_to
 from soccermdp.domain.skills.kick import approach_and_kick
@@ -82,31 +82,22 @@ def _team(
     robots and how many of them are on the field (not penalised).
     """
     out: list[RobotState] = []
-    goalies = 0
     on = 0
     for k, r in enumerate(robots):
         p = r.pose
         x, y = p.x, p.y
         if not (-hx <= x <= hx and -hy <= y <= hy):  # rare: clamp; NaN is refused
-            if not (math.isfinite(x) and math.isfinite(y)):
-                raise InputError(
-                    f"{key}[{k}].pose", f"coordinates must be finite numbers, got [{x!r}, {y!r}]"
-                )
+            check_finite(f"{key}[{k}].pose", x, y)
             x, y = min(max(x, -hx), hx), min(max(y, -hy), hy)
             p = Pose(x, y, p.theta)
         if not math.isfinite(p.theta):
-            raise InputError(f"{key}[{k}].pose", "heading must be a finite number")
-        goalie = r.goalie or r.number == GOALIE_NUMBER
-        goalies += goalie
-        out.append(_robot_state(r.number, p, goalie, r.penalised, None))
+            raise bad_heading(f"{key}[{k}].pose")
+        out.append(_robot_state(r.number, p, r.goalie or r.number == GOALIE_NUMBER, r.penalised, None))
         if not r.penalised:
             xy.append(x)
             xy.append(y)
             on += 1
-    if goalies > 1:
-        raise InputError(key, f"{goalies} robots are marked goalie; a team has at most one")
-    if len({r.id for r in out}) != len(out):
-        raise InputError(key, "duplicate robot numbers")
+    check_roster(key, out)
     return tuple(out), on
 
 
@@ -122,8 +113,7 @@ def situation_of(perception: Perception, preset: Preset, ball: Point) -> Situati
     both.setflags(write=False)
     own_xy, opp_xy = both[:n_own], both[n_own:]
     if not (-hx <= ball.x <= hx and -hy <= ball.y <= hy):
-        if not (math.isfinite(ball.x) and math.isfinite(ball.y)):
-            raise InputError("ball", f"coordinates must be finite numbers, got [{ball.x!r}, {ball.y!r}]")
+        check_finite("ball", ball.x, ball.y)
         ball = Point(*_clamp(preset, ball.x, ball.y))
     return Situation.trusted(f, preset.decision, ball, own, opp, preset.robot_speed, own_xy, opp_xy)
 

@@ -159,7 +159,7 @@ def _markdown(rep: Report) -> str:
     o = cfg.options
     n = len(rep.tournament.matches)
     pct = f"{100 * rep.settings.level:g} %"
-    versions = ", ".join(rep.versions)
+    versions = ", ".join(rep.versions)  # more than one: flagged under the pairings
     out = [
         "# Tournament report",
         "",
@@ -190,7 +190,7 @@ def _markdown(rep: Report) -> str:
     if len(rep.versions) > 1:
         out += [
             "",
-            f"**Several soccermdp versions.** The file holds matches played by {', '.join(rep.versions)} "
+            f"**Several soccermdp versions.** The file holds matches played by {versions} "
             "(a tournament resumed after an upgrade): a version can play the same seed differently "
             "(`CHANGELOG.md`), so the pairings mix two engines.",
         ]
