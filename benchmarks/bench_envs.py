@@ -4,12 +4,18 @@
     .venv/bin/python benchmarks/bench_envs.py --runs 7 --steps 5000
 
 One env step is one decision period (0.1 s, ten physics ticks) for all six robots of spl2009.
-The raw engine runs the same ten ticks per step with the same commands (built beforehand, so it
-pays for nothing but ``Engine.advance``), restarting from the kick-off where the env resets.  The
-overhead is the median over runs of env time / raw time - 1 (paired: each run's two loops
-run back to back on the same actions) (goal: <= 20 % for the plain PettingZoo env).  Rows with
-shaping (one ball-control solve per step), noise (the match's perception, robot by robot) or an
-opponent team (its robots think every step) are shown for what they cost on top.
+The reference ("raw") plays the very same episodes: each starts from the kick-off state the
+environment itself made at its reset (made outside the clock), and the same actions, turned
+into commands beforehand, go straight to ``Engine.advance`` with the episode's own engine
+stream, so both loops simulate the same trajectories (checked: the final states agree) and
+restart at the same steps.  The reference also does what a ``soccermdp match`` loop would do
+for the robots that are not the learner's: with a noise profile other than ``perfect`` every
+robot's perception (as each robot's brain gets it in a match), and with an opponent team its
+robots' perception and thinking.  So the overhead is what the environment adds: actions to
+commands, observations, rewards and shaping, the API's dictionaries, resets.  It is the median
+over runs of env time / raw time - 1 (paired: each run's two loops run back to back on the same
+actions) (goal: <= 20 % for the plain PettingZoo env).  Shaping (one ball-control solve per step)
+has no counterpart in a match: its row shows what it costs.
 Times are CPU seconds of the process (``time.process_time``), so other load on a shared machine
 disturbs them less than wall time; medians of ``--runs`` runs, pinned to one core when the OS
 allows it.
@@ -22,17 +28,20 @@ import os
 import statistics
 import sys
 import time
-from collections.abc import Callable
+from collections import deque
 from typing import Any
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
+import gymnasium
 import numpy as np
 
 import soccermdp.envs as envs
-from soccermdp.domain.sim.engine import Engine
-from soccermdp.domain.sim.types import RobotCommand, RobotKey
+from soccermdp.domain.sim.perception import BallMemory
+from soccermdp.domain.sim.state import SimState
+from soccermdp.domain.sim.types import Brain, RobotCommand, RobotKey
 from soccermdp.envs.core import EnvConfig, MatchCore
+from soccermdp.infra.team_loader import resolve_team
 
 
 def machine() -> str:
@@ -52,57 +61,98 @@ def _actions(steps: int, agents: int, seed: int) -> np.ndarray:
     return np.random.default_rng(seed).uniform(-1.0, 1.0, size=(steps, agents, 4)).astype(np.float32)
 
 
-def raw_engine(config: EnvConfig, acts: np.ndarray, seed: int) -> float:
-    """CPU seconds for ``len(acts)`` steps of ``Engine.advance`` alone (commands made beforehand)."""
-    core = MatchCore(config)
-    start = core.reset(seed)
-    keys = core.keys
-    plans: list[dict[RobotKey, RobotCommand]] = [
-        {k: core.command(a[i]) for i, k in enumerate(keys)} for a in acts
-    ]
-    engine = Engine(core.spec, core.noise.actuation)
-    rng = np.random.default_rng(seed)
-    state = start
-    steps = 0
-    t0 = _clock()
-    for cmds in plans:
-        state = engine.advance(state, cmds, rng, core.ticks)
-        steps += 1
-        if steps >= core.max_steps or any(e.kind == "goal" for e in state.events):
-            state, steps = start, 0
-    return _clock() - t0
+def _kwargs(config: EnvConfig) -> dict[str, Any]:
+    return {f: getattr(config, f) for f in config.__dataclass_fields__}
 
 
-def parallel(config: EnvConfig, acts: np.ndarray, seed: int) -> float:
-    env = envs.parallel_env(**{f: getattr(config, f) for f in config.__dataclass_fields__})
-    names = env.possible_agents
-    per_step = [dict(zip(names, a, strict=True)) for a in acts]
-    env.reset(seed=seed)
-    t0 = _clock()
-    for actions in per_step:
-        env.step(actions)
-        if not env.agents:
-            env.reset()
-    return _clock() - t0
+class Env:
+    """One row's environment: made, reset and stepped the same way on both sides."""
 
+    def __init__(self, config: EnvConfig, opponent: str | None) -> None:
+        self.opponent = opponent
+        if opponent is None:
+            self.env: Any = envs.parallel_env(**_kwargs(config))
+        else:
+            self.env = gymnasium.make(envs.TEAM_ENV_ID, opponent=opponent, **_kwargs(config)).unwrapped
+        self.core: MatchCore = self.env.core
 
-def team(opponent: str) -> Callable[[EnvConfig, np.ndarray, int], float]:
-    def run(config: EnvConfig, acts: np.ndarray, seed: int) -> float:
-        import gymnasium
+    def reset(self, seed: int | None = None) -> None:
+        self.env.reset(seed=seed)
 
-        kwargs = {f: getattr(config, f) for f in config.__dataclass_fields__}
-        env: Any = gymnasium.make(envs.TEAM_ENV_ID, opponent=opponent, **kwargs).unwrapped
-        n = env.core.n
-        flat = [a[:n].reshape(-1) for a in acts]
-        env.reset(seed=seed)
+    def run(self, acts: np.ndarray, seed: int) -> tuple[float, SimState]:
+        """CPU seconds for ``len(acts)`` env steps (resets included), and the final state."""
+        env, n = self.env, self.core.n
+        if self.opponent is None:
+            names = env.possible_agents
+            per_step: list[Any] = [dict(zip(names, a, strict=True)) for a in acts]
+        else:
+            per_step = [a[:n].reshape(-1) for a in acts]
+        self.reset(seed)
         t0 = _clock()
-        for a in flat:
-            _, _, term, trunc, _ = env.step(a)
-            if term or trunc:
-                env.reset()
-        return _clock() - t0
+        if self.opponent is None:
+            for actions in per_step:
+                env.step(actions)
+                if not env.agents:
+                    env.reset()
+        else:
+            for a in per_step:
+                _, _, term, trunc, _ = env.step(a)
+                if term or trunc:
+                    env.reset()
+        t = _clock() - t0
+        assert self.core.state is not None
+        return t, self.core.state
 
-    return run
+
+def raw_engine(
+    config: EnvConfig, opponent: str | None, acts: np.ndarray, seed: int
+) -> tuple[float, SimState]:
+    """CPU seconds for the same episodes on ``Engine.advance`` (see the module docstring)."""
+    side = Env(config, opponent)
+    core = side.core
+    team = resolve_team(opponent) if opponent is not None else None
+    n = core.n
+    learners = 2 * n if team is None else n
+    made = [core.commands(list(a[:learners])) for a in acts]  # commands made beforehand
+    perceive = core.perceiver.perceive
+    noisy = not core.exact
+    t = 0.0
+    i = 0
+    side.reset(seed)
+    while True:  # one episode per pass; everything outside the timed loop is set-up
+        assert core.state is not None
+        assert core.streams is not None
+        state, streams, ticks = core.state, core.streams, core.ticks
+        keys = list(core.keys)
+        plans: list[dict[RobotKey, RobotCommand]] = [dict(zip(keys, c, strict=False)) for c in made[i:]]
+        history: deque[SimState] = deque([state], maxlen=core.history.maxlen)
+        memory = [BallMemory() for _ in keys]
+        per_rng = [streams.perception[k] for k in keys]
+        brains: list[Brain] = []
+        if team is not None:
+            brains = [team.make(k.number, core.preset, streams.brains[k]) for k in keys[n:]]
+        them = list(range(n, 2 * n)) if team is not None else []
+        mine = range(learners) if noisy else range(0)
+        advance, engine_rng = core.engine.advance, streams.engine
+        steps, done = 0, False
+        t0 = _clock()
+        for cmds in plans:
+            for j in mine:  # what each of these robots' brains would get in a match
+                _, memory[j] = perceive(history, keys[j], per_rng[j], memory[j])
+            for j in them:  # the opponents think, as in Team-v0 and a match
+                p, memory[j] = perceive(history, keys[j], per_rng[j], memory[j])
+                cmds[keys[j]] = brains[j - n].think(p)[0]
+            state = advance(state, cmds, engine_rng, ticks)
+            history.append(state)
+            steps += 1
+            if steps >= core.max_steps or any(e.kind == "goal" for e in state.events):
+                done = True
+                break
+        t += _clock() - t0
+        i += steps
+        if i >= len(acts) or not done:
+            return t, state
+        side.reset()
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -116,34 +166,39 @@ def main(argv: list[str] | None = None) -> int:
     print(f"machine: {machine()}")
     print(f"{args.runs} runs of {args.steps} env steps (0.1 s each, 3 v 3 spl2009, random actions); medians")
     print()
-    rows: list[tuple[str, EnvConfig, Callable[[EnvConfig, np.ndarray, int], float]]] = [
-        ("parallel_env (perfect)", EnvConfig(), parallel),
-        ("parallel_env, shaping", EnvConfig(shaping=True), parallel),
-        ("parallel_env, realistic noise", EnvConfig(noise="realistic"), parallel),
-        ("Team-v0 vs chaser", EnvConfig(), team("chaser")),
-        ("Team-v0 vs mdp-aligned", EnvConfig(), team("mdp-aligned")),
+    rows: list[tuple[str, EnvConfig, str | None]] = [
+        ("parallel_env (perfect)", EnvConfig(), None),
+        ("parallel_env, shaping", EnvConfig(shaping=True), None),
+        ("parallel_env, realistic noise", EnvConfig(noise="realistic"), None),
+        ("Team-v0 vs chaser", EnvConfig(), "chaser"),
+        ("Team-v0 vs mdp-aligned", EnvConfig(), "mdp-aligned"),
     ]
     if args.only is not None:
         rows = [r for r in rows if args.only in r[0]]
     # warm up: numba's kernels, pymunk, the opponents' first decisions
-    for _, cfg, fn in rows:
+    for _, cfg, opp in rows:
         a = _actions(50, 6, 0)
-        fn(cfg, a, 0)
-        raw_engine(cfg, a, 0)
+        Env(cfg, opp).run(a, 0)
+        raw_engine(cfg, opp, a, 0)
     print(f"| {'environment':30s} | raw steps/s | env steps/s | overhead | raw us/step | env us/step |")
     print(f"|{'-' * 32}|-------------|-------------|----------|-------------|-------------|")
-    for label, cfg, fn in rows:
+    for label, cfg, opp in rows:
         raw_t, env_t = [], []
         for r in range(args.runs):
             acts = _actions(args.steps, 6, r)
-            raw_t.append(raw_engine(cfg, acts, r))  # interleaved: both see the same machine load
-            env_t.append(fn(cfg, acts, r))
+            rt, rs = raw_engine(cfg, opp, acts, r)  # interleaved: both see the same machine load
+            et, es = Env(cfg, opp).run(acts, r)
+            if (rs.tick, rs.ball, [q.x for q in rs.robots]) != (es.tick, es.ball, [q.x for q in es.robots]):
+                raise AssertionError(f"{label}: the raw loop and the env simulated different matches")
+            raw_t.append(rt)
+            env_t.append(et)
         raw, env = statistics.median(raw_t), statistics.median(env_t)
         ratio = statistics.median(e / r for e, r in zip(env_t, raw_t, strict=True))  # paired per run
         n = args.steps
         print(
             f"| {label:30s} | {n / raw:11.0f} | {n / env:11.0f} | {100 * (ratio - 1):+7.1f}% "
-            f"| {1e6 * raw / n:11.1f} | {1e6 * env / n:11.1f} |"
+            f"| {1e6 * raw / n:11.1f} | {1e6 * env / n:11.1f} |",
+            flush=True,
         )
     return 0
 

@@ -1,18 +1,24 @@
 """Train a small policy on soccermdp/Team-v0 with stable-baselines3's PPO, and plot its learning curve.
 
-    python -m venv --system-site-packages venv-sb3 && venv-sb3/bin/pip install stable-baselines3
-    venv-sb3/bin/python examples/train_ppo.py --steps 200000 --out docs/figures/ppo_learning_curve.png
+    python -m venv venv-sb3 && venv-sb3/bin/pip install torch stable-baselines3 -e '.[rl]'
+    venv-sb3/bin/python examples/train_ppo.py --out docs/figures/ppo_learning_curve.png
 
-The learner plays the whole HOME team (spl2009: three robots, twelve action numbers) against
-``--opponent`` (default ``chaser``), with the ball-control value as a potential-based shaping
-term (docs/envs.md, "Rewards and shaping"): the MDP of the paper as the critic's head start.
-Episodes last ``--episode-seconds`` of playing time or until the first goal.  Every finished
-episode's shaped return and its goal difference are recorded; the plot shows both, as running
-means over ``--window`` episodes, against the environment steps; a table of the same numbers is
-printed.  At the end the trained policy plays ``--eval`` episodes, deterministically, and the
-goals for and against are printed.
+The set-up is small on purpose (docs/envs.md, "Training example", says why the first one did
+not learn): by default one robot a side (``--robots 1``: four action numbers, 17 observation
+numbers), the learner kicking off, 15 s episodes, against ``--opponent`` (default ``chaser``,
+whose only robot is then its goalie), with the ball-control value as potential-based shaping
+(docs/envs.md, "Rewards and shaping") and observations normalised by a running mean (SB3's
+``VecNormalize``; the rewards are not rescaled).
 
-stable-baselines3 and torch are not dependencies of soccermdp: install them yourself (above).
+Every ``--eval-every`` steps the policy (deterministic) plays the same ``--eval-episodes``
+episodes (fixed seeds 10000, 10001, ...), and so, once, do two baselines on the same seeds: a
+uniformly random policy (seeded) and a team that stands still.  The plot shows the evaluation
+goal difference and shaped return per episode against the training steps, with both baselines;
+the numbers are printed as JSON (and written next to the plot with ``--json``).
+
+Seeds: ``--seed`` seeds PPO (torch, numpy) and the training environment; the evaluation seeds
+are fixed.  torch runs on one thread.  stable-baselines3 and torch are not dependencies of
+soccermdp: install them yourself (above; torch's CPU build is enough).
 """
 
 from __future__ import annotations
@@ -29,64 +35,61 @@ import numpy as np
 
 import soccermdp.envs  # registers soccermdp/Team-v0
 
-
-class EpisodeLog(gymnasium.Wrapper):  # type: ignore[type-arg]
-    """Records every finished episode: its length, shaped return and final score (home, away)."""
-
-    def __init__(self, env: Any) -> None:
-        super().__init__(env)
-        self.episodes: list[tuple[int, float, tuple[int, int]]] = []
-        self._len, self._ret = 0, 0.0
-
-    def reset(self, **kwargs: Any) -> Any:
-        self._len, self._ret = 0, 0.0
-        return self.env.reset(**kwargs)
-
-    def step(self, action: Any) -> Any:
-        obs, reward, term, trunc, info = self.env.step(action)
-        self._len += 1
-        self._ret += float(reward)
-        if term or trunc:
-            self.episodes.append((self._len, self._ret, tuple(info["score"])))
-        return obs, reward, term, trunc, info
+EVAL_SEED0 = 10_000
 
 
-def make_env(opponent: str, episode_seconds: float, seed: int) -> EpisodeLog:
-    env = gymnasium.make(
+def make_env(args: argparse.Namespace) -> Any:
+    return gymnasium.make(
         soccermdp.envs.TEAM_ENV_ID,
-        opponent=opponent,
-        episode_seconds=episode_seconds,
+        opponent=args.opponent,
+        robots=args.robots,
+        episode_seconds=args.episode_seconds,
+        kickoff=args.kickoff,
         shaping=True,
-        gamma=0.99,
+        gamma=args.gamma,
     )
-    env.reset(seed=seed)
-    return EpisodeLog(env)
 
 
-def running_mean(x: np.ndarray, window: int) -> np.ndarray:
-    """The mean of the last ``window`` values (fewer at the start) at every index."""
-    c = np.cumsum(np.insert(np.asarray(x, dtype=np.float64), 0, 0.0))
-    i = np.arange(1, len(x) + 1)
-    lo = np.maximum(0, i - window)
-    return (c[i] - c[lo]) / (i - lo)
+def evaluate(env: Any, policy: Any, episodes: int) -> dict[str, float]:
+    """``policy(obs) -> action`` on the fixed evaluation seeds: mean goal difference, goals, return."""
+    diff, scored, conceded, ret = [], 0, 0, []
+    for i in range(episodes):
+        obs, _ = env.reset(seed=EVAL_SEED0 + i)
+        done, total, info = False, 0.0, {}
+        while not done:
+            obs, r, term, trunc, info = env.step(policy(obs))
+            total += float(r)
+            done = term or trunc
+        h, a = info["score"]
+        scored, conceded = scored + h, conceded + a
+        diff.append(h - a)
+        ret.append(total)
+    return {
+        "goal_difference": float(np.mean(diff)),
+        "goals_for": scored,
+        "goals_against": conceded,
+        "return": float(np.mean(ret)),
+    }
 
 
-def plot(
-    steps: np.ndarray, shaped: np.ndarray, goals: np.ndarray, window: int, out: Path, title: str
-) -> None:
+def plot(curve: list[dict[str, Any]], baselines: dict[str, dict[str, float]], out: Path, title: str) -> None:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(7.0, 4.0), dpi=100)
+    fig = Figure(figsize=(8.0, 4.2), dpi=100)
     FigureCanvasAgg(fig)
-    ax = fig.add_subplot(1, 1, 1)
-    ax.plot(steps, running_mean(shaped, window), label="shaped return (goals + gamma Phi' - Phi)")
-    ax.plot(steps, running_mean(goals, window), label="goal difference per episode")
-    ax.axhline(0.0, color="grey", lw=0.8)
-    ax.set_xlabel("environment steps (0.1 s each)")
-    ax.set_ylabel(f"running mean over {window} episodes")
-    ax.set_title(title, fontsize=9)
-    ax.legend(fontsize=8)
+    steps = [c["steps"] for c in curve]
+    for k, (key, label) in enumerate(
+        [("goal_difference", "goal difference per episode"), ("return", "shaped return per episode")]
+    ):
+        ax = fig.add_subplot(1, 2, k + 1)
+        ax.plot(steps, [c[key] for c in curve], "o-", label="PPO (deterministic)")
+        for name, style in (("random", "--"), ("still", ":")):
+            ax.axhline(baselines[name][key], color="grey", ls=style, label=f"{name} policy")
+        ax.set_xlabel("training steps (0.1 s each)")
+        ax.set_ylabel(label)
+        ax.legend(fontsize=7)
+    fig.suptitle(title, fontsize=8)
     fig.tight_layout()
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(str(out))
@@ -94,67 +97,85 @@ def plot(
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--steps", type=int, default=200_000, help="environment steps to train (default 200000)")
+    ap.add_argument("--steps", type=int, default=150_000, help="training steps (default 150000)")
     ap.add_argument("--opponent", default="chaser", help="the AWAY team (default chaser)")
-    ap.add_argument("--episode-seconds", type=float, default=30.0, help="episode cut, s (default 30)")
+    ap.add_argument("--robots", type=int, default=1, help="robots a side (default 1)")
+    ap.add_argument("--episode-seconds", type=float, default=15.0, help="episode cut, s (default 15)")
+    ap.add_argument("--kickoff", default="home", help="home, away or alternate (default home)")
+    ap.add_argument("--gamma", type=float, default=0.99)
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--window", type=int, default=50, help="episodes per running mean (default 50)")
-    ap.add_argument("--eval", type=int, default=20, help="evaluation episodes at the end (default 20)")
+    ap.add_argument("--eval-every", type=int, default=15_000)
+    ap.add_argument("--eval-episodes", type=int, default=30)
+    ap.add_argument("--no-normalize", action="store_true", help="raw observations (no VecNormalize)")
     ap.add_argument("--out", type=Path, default=Path("ppo_learning_curve.png"), help="the learning curve PNG")
+    ap.add_argument("--json", type=Path, default=None, help="write the numbers here too")
     args = ap.parse_args(argv)
     try:
+        import torch
         from stable_baselines3 import PPO
+        from stable_baselines3.common.callbacks import BaseCallback
+        from stable_baselines3.common.monitor import Monitor
+        from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
     except ImportError:
-        print(
-            "train_ppo.py: needs stable-baselines3 (pip install stable-baselines3; see its docstring)",
-            file=sys.stderr,
-        )
+        print("train_ppo.py: needs torch and stable-baselines3 (see its docstring)", file=sys.stderr)
         return 2
-    env = make_env(args.opponent, args.episode_seconds, args.seed)
-    model = PPO("MlpPolicy", env, seed=args.seed, verbose=0, n_steps=2048, batch_size=256, gamma=0.99)
-    t0 = time.perf_counter()
-    model.learn(total_timesteps=args.steps)
-    secs = time.perf_counter() - t0
-    lengths = np.array([e[0] for e in env.episodes], dtype=np.float64)
-    shaped = np.array([e[1] for e in env.episodes], dtype=np.float64)
-    goals = np.array([e[2][0] - e[2][1] for e in env.episodes], dtype=np.float64)
-    steps = np.cumsum(lengths)
-    title = (
-        f"PPO on soccermdp/Team-v0 against {args.opponent}, shaping on, {args.episode_seconds:g} s episodes;"
-        f" {args.steps} steps in {secs / 60:.0f} min"
-    )
-    plot(steps, shaped, goals, args.window, args.out, title)
-    # evaluation: the trained policy, deterministic, on fresh episodes
-    ev = gymnasium.make(
-        soccermdp.envs.TEAM_ENV_ID, opponent=args.opponent, episode_seconds=args.episode_seconds
-    )
-    scored = conceded = 0
-    for i in range(args.eval):
-        obs, _ = ev.reset(seed=10_000 + i)
-        done = False
-        info: dict[str, Any] = {}
-        while not done:
-            action, _ = model.predict(obs, deterministic=True)
-            obs, _, term, trunc, info = ev.step(action)
-            done = term or trunc
-        scored += info["score"][0]
-        conceded += info["score"][1]
-    n = len(shaped)
-    third = max(1, n // 3)
-    summary = {
-        "steps": args.steps,
-        "episodes": n,
-        "minutes": round(secs / 60, 1),
-        "shaped_return_first_third": round(float(shaped[:third].mean()), 3) if n else None,
-        "shaped_return_last_third": round(float(shaped[-third:].mean()), 3) if n else None,
-        "goal_difference_first_third": round(float(goals[:third].mean()), 3) if n else None,
-        "goal_difference_last_third": round(float(goals[-third:].mean()), 3) if n else None,
-        "eval_episodes": args.eval,
-        "eval_goals_for": scored,
-        "eval_goals_against": conceded,
-        "curve": str(args.out),
+    torch.set_num_threads(1)
+    t0 = time.process_time()
+    ev = make_env(args)
+    act_dim = ev.action_space.shape[0]
+    rng = np.random.default_rng(args.seed)
+    baselines = {
+        "random": evaluate(ev, lambda _o: rng.uniform(-1.0, 1.0, act_dim).astype(np.float32), args.eval_episodes),
+        "still": evaluate(ev, lambda _o: np.zeros(act_dim, dtype=np.float32), args.eval_episodes),
     }
-    print(json.dumps(summary, indent=1))
+    print(json.dumps({"baselines": baselines}), flush=True)
+
+    def train_env() -> Any:
+        env = Monitor(make_env(args))
+        env.reset(seed=args.seed)
+        return env
+
+    venv: Any = DummyVecEnv([train_env])
+    venv.seed(args.seed)
+    if not args.no_normalize:
+        venv = VecNormalize(venv, norm_obs=True, norm_reward=False, clip_obs=10.0, gamma=args.gamma)
+    model = PPO("MlpPolicy", venv, seed=args.seed, verbose=0, gamma=args.gamma, device="cpu")
+    curve: list[dict[str, Any]] = []
+
+    def policy(obs: np.ndarray) -> np.ndarray:
+        if isinstance(venv, VecNormalize):
+            obs = venv.normalize_obs(obs)
+        action, _ = model.predict(obs, deterministic=True)
+        return np.asarray(action)
+
+    def record(steps: int) -> None:
+        point = {"steps": steps, **evaluate(ev, policy, args.eval_episodes)}
+        point["cpu_minutes"] = round((time.process_time() - t0) / 60.0, 2)
+        curve.append(point)
+        print(json.dumps(point), flush=True)
+
+    class Every(BaseCallback):  # type: ignore[misc]
+        def _on_step(self) -> bool:
+            if self.num_timesteps % args.eval_every == 0:
+                record(self.num_timesteps)
+            return True
+
+    record(0)
+    model.learn(total_timesteps=args.steps, callback=Every())
+    if curve[-1]["steps"] != args.steps:
+        record(args.steps)
+    mins = (time.process_time() - t0) / 60.0
+    title = (
+        f"PPO on soccermdp/Team-v0, {args.robots} v {args.robots} against {args.opponent}, shaping, "
+        f"{args.episode_seconds:g} s episodes, kick-off {args.kickoff}, seed {args.seed}; "
+        f"evaluated on {args.eval_episodes} fixed seeds; {mins:.0f} CPU min"
+    )
+    plot(curve, baselines, args.out, title)
+    summary = {"args": {k: str(v) for k, v in vars(args).items()}, "baselines": baselines, "curve": curve,
+               "cpu_minutes": round(mins, 1)}
+    if args.json is not None:
+        args.json.write_text(json.dumps(summary, indent=1) + "\n")
+    print(json.dumps({"cpu_minutes": round(mins, 1), "final": curve[-1]}))
     return 0
 
 

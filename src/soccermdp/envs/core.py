@@ -155,7 +155,10 @@ class MatchCore:
             other = n - base
             rows.append([base + j for j in range(n) if base + j != i] + [other + j for j in range(n)])
         self.others = np.array(rows, dtype=np.int64).reshape(2 * n, 2 * n - 1)
-        self._sign = np.array([1.0] * n + [-1.0] * n)
+        self._bounds = np.stack([self.obs_low, self.obs_high])
+        self._obs_shape = (2 * n, self.obs_size)
+        self._half_length = f.half_length
+        self._not_kicking = np.zeros(2 * n, dtype=np.int64)
         self.max_kick = self.spec.max_kick
         self._limits = (b.max_forward, b.max_backward, b.max_sideways, b.max_turn, self.max_kick)
         self.potential = Potential(self.spec.field, self.preset.decision) if config.shaping else None
@@ -204,46 +207,47 @@ class MatchCore:
         """:meth:`command` of every action: NaN counts as 0, values are clipped to [-1, 1].
 
         Plain Python over the four numbers of each robot: for six robots cheaper than any
-        array round trip (benchmarks/bench_envs.py).
+        array round trip (benchmarks/bench_envs.py).  A value inside [-1, 1] (every value a
+        policy squashed or clipped to the action space gives) takes one chained comparison.
         """
         fwd, back, side, turn, kick_max = self._limits
         cmd, kick = _command, _kick
         out = []
+        add = out.append
         for row in actions:
             vx, vy, w, k = row.tolist()
-            vx = 0.0 if vx != vx else (1.0 if vx > 1.0 else (-1.0 if vx < -1.0 else vx))
-            vy = 0.0 if vy != vy else (1.0 if vy > 1.0 else (-1.0 if vy < -1.0 else vy))
-            w = 0.0 if w != w else (1.0 if w > 1.0 else (-1.0 if w < -1.0 else w))
-            out.append(
-                cmd(
-                    vx * fwd if vx >= 0.0 else vx * back,
-                    vy * side,
-                    w * turn,
-                    kick(min(k, 1.0) * kick_max) if k > 0.0 else None,
-                )  # NaN > 0 is False: no kick
-            )
+            if not -1.0 <= vx <= 1.0:
+                vx = 0.0 if vx != vx else (1.0 if vx > 1.0 else -1.0)
+            if not -1.0 <= vy <= 1.0:
+                vy = 0.0 if vy != vy else (1.0 if vy > 1.0 else -1.0)
+            if not -1.0 <= w <= 1.0:
+                w = 0.0 if w != w else (1.0 if w > 1.0 else -1.0)
+            vx = vx * fwd if vx >= 0.0 else vx * back
+            # NaN > 0 is False: no kick
+            add(cmd(vx, vy * side, w * turn, kick(min(k, 1.0) * kick_max) if k > 0.0 else None))
         return out
 
     def held(self, cmds: list[RobotCommand]) -> HeldCommands:
         """``cmds`` (one per robot, state order) as the mapping :meth:`step` takes."""
         return HeldCommands(self.keys, self.key_index, cmds)
 
-    def step(
-        self, commands: Mapping[RobotKey, RobotCommand]
-    ) -> tuple[SimState, dict[Side, float], bool, bool]:
-        """One decision period; (state, goal reward per side, terminated, truncated)."""
+    def step(self, commands: Mapping[RobotKey, RobotCommand]) -> tuple[SimState, float, bool, bool]:
+        """One decision period; (state, HOME's goal reward, terminated, truncated).
+
+        HOME's goal reward is +1 per goal it scored in the period, -1 per goal it conceded
+        (AWAY's is its negation).
+        """
         assert self.state is not None
         assert self.streams is not None
         state = self.engine.advance(self.state, commands, self.streams.engine, self.ticks)
         self.state = state
         self.steps += 1
         self.history.append(state)
-        goal = {Side.HOME: 0.0, Side.AWAY: 0.0}
+        goal = 0.0
         scored = False
         for e in state.events:
             if e.kind == "goal" and e.side is not None:
-                goal[e.side] += 1.0
-                goal[e.side.other] -= 1.0
+                goal += 1.0 if e.side is Side.HOME else -1.0
                 scored = True
         return state, goal, scored, self.steps >= self.max_steps
 
@@ -281,15 +285,30 @@ class MatchCore:
         return max(0.0, 1.0 - self.steps / self.max_steps)
 
     def _exact(self, s: SimState) -> np.ndarray:
-        """Every robot's observation from the true state (compiled: :func:`observe`)."""
-        n2 = 2 * self.n
-        r = np.array([(q.x, q.y, q.theta, q.kick_left) for q in s.robots], dtype=np.float64).reshape(n2, 4)
-        b = s.ball
-        ball = np.array((b.x, b.y, b.vx, b.vy))
-        out = np.empty((n2, self.obs_size), dtype=np.float32)
+        """Every robot's observation from the true state (compiled: :func:`observe`).
+
+        Right after a step the engine's own arrays hold the state (``Engine.arrays``): no
+        Python work per robot; otherwise (at a reset) the same arrays are built from ``s``.
+        """
+        made = self.engine.arrays(s)
+        if made is None:
+            b = s.ball
+            src = [b.x, b.y, b.vx, b.vy]
+            for q in s.robots:
+                src += (q.x, q.y, q.vx, q.vy)  # the velocities are not read
+            bodies = np.array(src)
+            rob = np.array([q.theta for q in s.robots]).reshape(-1, 1)
+            kicking = np.array([1 if q.kick_left > 0.0 else 0 for q in s.robots], dtype=np.int64)
+        else:
+            bodies, rob, ticks = made
+            kicking = self._not_kicking if not any(ticks) else np.array(ticks, dtype=np.int64)
+        out = np.empty(self._obs_shape, dtype=np.float32)
         flip = 1.0 if s.game.half == 1 else -1.0
-        hl, left = self.spec.field.half_length, self._time_left()
-        observe(r, ball, flip, hl, left, self._sign, self.others, self.obs_low, self.obs_high, out)
+        left = 1.0 - self.steps / self.max_steps  # _time_left(), inline
+        if left < 0.0:
+            left = 0.0
+        hl = self._half_length
+        observe(bodies, rob, kicking, flip, hl, left, self.n, self.others, self._bounds, out)
         return out
 
     def _perceived(self, robots: range) -> np.ndarray:

@@ -15,52 +15,59 @@ from numba import njit
 
 @njit(cache=True)
 def observe(
-    robots: np.ndarray,
-    ball: np.ndarray,
+    bodies: np.ndarray,
+    rob: np.ndarray,
+    kicking: np.ndarray,
     flip: float,
     half_length: float,
     time_left: float,
-    sign: np.ndarray,
+    n: int,
     others: np.ndarray,
-    low: np.ndarray,
-    high: np.ndarray,
+    bounds: np.ndarray,
     out: np.ndarray,
 ) -> None:
-    """Fill ``out`` ((2n, 13 + 4n) float32) from ``robots`` ((2n, 4): x, y, theta, kick_left, world).
+    """Fill ``out`` ((2n, 13 + 4n) float32) from the state's arrays (HOME's n robots first).
 
-    ``ball``: x, y, vx, vy (world); ``flip``: +1 in the first half, -1 in the second; ``sign``:
-    +1 for HOME, -1 for AWAY; ``others[i]``: state indices of robot i's teammates, then its
-    opponents, by number.  Every entry is clipped to [``low``, ``high``] (the observation space).
+    ``bodies``: x, y, vx, vy (world frame) of the ball, then of every robot (entries past them
+    are not read); ``rob[i, 0]``: robot i's heading (world frame; other columns are not read);
+    ``kicking[i]`` > 0 while robot i kicks (``Engine.arrays`` gives all three); ``flip``: +1 in
+    the first half, -1 in the second; ``others[i]``: state indices of robot i's teammates, then
+    its opponents, by number.  Every entry is clipped to [``bounds[0]``, ``bounds[1]``] (the
+    observation space).
     """
-    n2 = robots.shape[0]
-    bx, by, bvx, bvy = ball[0], ball[1], ball[2], ball[3]
+    n2 = 2 * n
+    bx, by, bvx, bvy = bodies[0], bodies[1], bodies[2], bodies[3]
+    low, high = bounds[0], bounds[1]
+    width = out.shape[1]
     for i in range(n2):
-        x, y, th = robots[i, 0], robots[i, 1], robots[i, 2]
+        o = 4 + 4 * i
+        x, y, th = bodies[o], bodies[o + 1], rob[i, 0]
         c, s = math.cos(th), math.sin(th)
-        t = sign[i] * flip  # +1: this robot's team attacks world +x
+        t = flip if i < n else -flip  # +1: this robot's team attacks world +x
         dx, dy = bx - x, by - y
-        out[i, 0] = c * dx + s * dy
-        out[i, 1] = -s * dx + c * dy
-        out[i, 2] = c * bvx + s * bvy
-        out[i, 3] = -s * bvx + c * bvy
-        out[i, 4] = t * x
-        out[i, 5] = t * y
-        out[i, 6] = t * c
-        out[i, 7] = t * s
+        row = out[i]
+        row[0] = c * dx + s * dy
+        row[1] = -s * dx + c * dy
+        row[2] = c * bvx + s * bvy
+        row[3] = -s * bvx + c * bvy
+        row[4] = t * x
+        row[5] = t * y
+        row[6] = t * c
+        row[7] = t * s
         gx = t * half_length  # the opponents' goal centre, then our own
         dx, dy = gx - x, -y
-        out[i, 8] = c * dx + s * dy
-        out[i, 9] = -s * dx + c * dy
+        row[8] = c * dx + s * dy
+        row[9] = -s * dx + c * dy
         dx = -gx - x
-        out[i, 10] = c * dx + s * dy
-        out[i, 11] = -s * dx + c * dy
-        out[i, 12] = 1.0
-        out[i, 13] = 1.0 if robots[i, 3] > 0.0 else 0.0
-        out[i, 14] = time_left
+        row[10] = c * dx + s * dy
+        row[11] = -s * dx + c * dy
+        row[12] = 1.0
+        row[13] = 1.0 if kicking[i] > 0 else 0.0
+        row[14] = time_left
         for k in range(others.shape[1]):
-            j = others[i, k]
-            dx, dy = robots[j, 0] - x, robots[j, 1] - y
-            out[i, 15 + 2 * k] = c * dx + s * dy
-            out[i, 16 + 2 * k] = -s * dx + c * dy
-        for k in range(out.shape[1]):
-            out[i, k] = min(max(out[i, k], low[k]), high[k])
+            j = 4 + 4 * others[i, k]
+            dx, dy = bodies[j] - x, bodies[j + 1] - y
+            row[15 + 2 * k] = c * dx + s * dy
+            row[16 + 2 * k] = -s * dx + c * dy
+        for k in range(width):
+            row[k] = min(max(row[k], low[k]), high[k])

@@ -43,6 +43,11 @@ class SoccerParallelEnv(ParallelEnv):  # type: ignore[misc]
         self._seeds = np.random.SeedSequence()
         self._all = range(len(self.possible_agents))
         self._stand = np.zeros(4)  # an agent without an action stands
+        self._size = len(self.possible_agents)
+        self._n = self.core.n
+        self._zero = dict.fromkeys(self.possible_agents, 0.0)
+        self._false = dict.fromkeys(self.possible_agents, False)
+        self._true = dict.fromkeys(self.possible_agents, True)
 
     @functools.cache  # noqa: B019 - PettingZoo wants the same object every call
     def observation_space(self, agent: str) -> spaces.Box:
@@ -72,25 +77,34 @@ class SoccerParallelEnv(ParallelEnv):  # type: ignore[misc]
         core = self.core
         agents = self.agents
         stand = self._stand  # an agent without an action stands
-        if len(agents) == len(self.possible_agents):  # every robot in play: state order
-            commands: Mapping[RobotKey, RobotCommand] = core.held(
-                core.commands([actions.get(a, stand) for a in agents])
-            )
+        rows = [actions.get(a, stand) for a in agents]
+        if len(agents) == self._size:  # every robot in play (the usual case): state order
+            commands: Mapping[RobotKey, RobotCommand] = core.held(core.commands(rows))
         else:
-            made = core.commands([actions.get(a, stand) for a in agents])
+            made = core.commands(rows)
             commands = {core.keys[self._index[a]]: c for a, c in zip(agents, made, strict=True)}
-        state, goal, terminated, truncated = core.step(commands)
-        home, away = goal[Side.HOME], goal[Side.AWAY]
-        if core.potential is not None:
+        state, home, terminated, truncated = core.step(commands)
+        away = 0.0 - home  # not -home: 0.0, never -0.0, as before
+        shaped = core.potential is not None
+        if shaped:
             phi = 0.0 if terminated else core.home_potential(state)
             f = self.config.gamma * phi - core.phi
             home, away = home + f, away - f
             core.phi = phi
-        obs = self._obs_dict(core.observations(self._all))
-        is_home = self._home
-        rewards = {a: home if is_home[a] else away for a in agents}
-        terms = dict.fromkeys(agents, terminated)
-        truncs = dict.fromkeys(agents, truncated and not terminated)
+        obs = dict(zip(self.possible_agents, core.observations(self._all), strict=True))  # row views
+        if len(agents) == self._size:
+            # copies of prebuilt dicts: no per-agent Python work (a caller may change what it got)
+            if shaped or terminated:
+                rewards = dict(zip(agents, [home] * self._n + [away] * self._n, strict=True))
+            else:
+                rewards = self._zero.copy()
+            terms = self._true.copy() if terminated else self._false.copy()
+            truncs = self._true.copy() if truncated and not terminated else self._false.copy()
+        else:
+            is_home = self._home
+            rewards = {a: home if is_home[a] else away for a in agents}
+            terms = dict.fromkeys(agents, terminated)
+            truncs = dict.fromkeys(agents, truncated and not terminated)
         infos = self._infos(core.phi)
         if terminated or truncated:
             self.agents = []

@@ -15,7 +15,7 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
-from soccermdp.domain.sim.types import Brain, RobotKey, Side
+from soccermdp.domain.sim.types import Brain, RobotKey
 from soccermdp.envs.core import EnvConfig, MatchCore
 from soccermdp.infra.team_loader import resolve_team
 
@@ -59,8 +59,7 @@ class TeamEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         made = core.commands(np.asarray(action, dtype=np.float64).reshape(core.n, 4))
         for i in self._away:
             made.append(self._brains[core.keys[i]].think(core.perceive(i))[0])
-        state, goal, terminated, truncated = core.step(core.held(made))
-        reward = goal[Side.HOME]
+        state, reward, terminated, truncated = core.step(core.held(made))
         if core.potential is not None:
             phi = 0.0 if terminated else core.home_potential(state)
             reward += self.config.gamma * phi - core.phi

@@ -236,6 +236,21 @@ class Engine:
         self._last, self._wk = out, wk
         return out
 
+    def arrays(self, state: SimState) -> tuple[np.ndarray, np.ndarray, list[int]] | None:
+        """The arrays ``state`` was made from, if it is the state ``step``/``advance`` returned last.
+
+        ``(bodies, rob, kick_ticks)``: x, y, vx, vy (world frame) of the ball, then of each robot
+        (``bodies`` of :mod:`~soccermdp.domain.sim.tick_kernel`, longer than that); one row per
+        robot of ``rob`` (its columns, the heading first); each robot's physics ticks left of its
+        kick.  Every value equals the state's (``kick_left`` is ``kick_ticks * dt``).  For reading
+        only, and only until the engine steps again: the environments (``soccermdp.envs``) build
+        their observations from them.  None for any other state.
+        """
+        wk = self._wk
+        if wk is None or state is not self._last:
+            return None
+        return wk.out, wk.rob, wk.kick_ticks
+
     def kick_speed(self, distance: float) -> float:
         """The strike speed for an ideal roll of ``distance`` m (cached per distance)."""
         v = self._speeds.get(distance)
