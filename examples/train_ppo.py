@@ -38,8 +38,35 @@ import soccermdp.envs  # registers soccermdp/Team-v0
 EVAL_SEED0 = 10_000
 
 
+class Repeat(gymnasium.Wrapper):  # type: ignore[type-arg]
+    """Hold each action for ``k`` environment steps (0.1 s each); the reward is their discounted sum.
+
+    ``sum_i gamma^i r_i`` over the held steps, so with the learner's discount ``gamma^k`` per
+    decision the shaping stays potential-based: the shaping terms add up to ``gamma^k Phi' - Phi``.
+    ``info["steps"]``: the environment steps this decision took (fewer at the episode's end);
+    ``info["plain_reward"]``: their rewards' plain sum (what the evaluation adds up).
+    """
+
+    def __init__(self, env: Any, k: int, gamma: float) -> None:
+        super().__init__(env)
+        self.k, self.gamma = k, gamma
+
+    def step(self, action: Any) -> Any:
+        total, plain, scale = 0.0, 0.0, 1.0
+        for i in range(self.k):
+            obs, r, term, trunc, info = self.env.step(action)
+            total += scale * float(r)
+            plain += float(r)
+            scale *= self.gamma
+            if term or trunc:
+                break
+        info["steps"] = i + 1
+        info["plain_reward"] = plain
+        return obs, total, term, trunc, info
+
+
 def make_env(args: argparse.Namespace) -> Any:
-    return gymnasium.make(
+    env = gymnasium.make(
         soccermdp.envs.TEAM_ENV_ID,
         opponent=args.opponent,
         robots=args.robots,
@@ -48,6 +75,7 @@ def make_env(args: argparse.Namespace) -> Any:
         shaping=True,
         gamma=args.gamma,
     )
+    return Repeat(env, args.repeat, args.gamma) if args.repeat > 1 else env
 
 
 def evaluate(env: Any, policy: Any, episodes: int) -> dict[str, float]:
@@ -58,7 +86,7 @@ def evaluate(env: Any, policy: Any, episodes: int) -> dict[str, float]:
         done, total, info = False, 0.0, {}
         while not done:
             obs, r, term, trunc, info = env.step(policy(obs))
-            total += float(r)
+            total += float(info.get("plain_reward", r))
             done = term or trunc
         h, a = info["score"]
         scored, conceded = scored + h, conceded + a
@@ -102,7 +130,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--robots", type=int, default=1, help="robots a side (default 1)")
     ap.add_argument("--episode-seconds", type=float, default=15.0, help="episode cut, s (default 15)")
     ap.add_argument("--kickoff", default="home", help="home, away or alternate (default home)")
-    ap.add_argument("--gamma", type=float, default=0.99)
+    ap.add_argument("--gamma", type=float, default=0.99, help="discount per 0.1 s step (default 0.99)")
+    ap.add_argument("--repeat", type=int, default=5, help="env steps each action is held (default 5: 0.5 s)")
+    ap.add_argument("--norm-reward", action="store_true", help="also scale rewards (VecNormalize)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--eval-every", type=int, default=15_000)
     ap.add_argument("--eval-episodes", type=int, default=30)
@@ -138,8 +168,10 @@ def main(argv: list[str] | None = None) -> int:
     venv: Any = DummyVecEnv([train_env])
     venv.seed(args.seed)
     if not args.no_normalize:
-        venv = VecNormalize(venv, norm_obs=True, norm_reward=False, clip_obs=10.0, gamma=args.gamma)
-    model = PPO("MlpPolicy", venv, seed=args.seed, verbose=0, gamma=args.gamma, device="cpu")
+        gk = args.gamma**args.repeat
+        venv = VecNormalize(venv, norm_obs=True, norm_reward=args.norm_reward, clip_obs=10.0, gamma=gk)
+    # one decision holds its action for --repeat steps: the learner's discount per decision
+    model = PPO("MlpPolicy", venv, seed=args.seed, verbose=0, gamma=args.gamma**args.repeat, device="cpu")
     curve: list[dict[str, Any]] = []
 
     def policy(obs: np.ndarray) -> np.ndarray:
@@ -155,15 +187,22 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(point), flush=True)
 
     class Every(BaseCallback):  # type: ignore[misc]
+        """Counts environment steps (a decision holds for --repeat of them); evaluates, stops."""
+
+        env_steps = 0
+        next_eval = args.eval_every
+
         def _on_step(self) -> bool:
-            if self.num_timesteps % args.eval_every == 0:
-                record(self.num_timesteps)
-            return True
+            Every.env_steps += int(self.locals["infos"][0].get("steps", 1))
+            if Every.env_steps >= Every.next_eval:
+                Every.next_eval += args.eval_every
+                record(Every.env_steps)
+            return Every.env_steps < args.steps
 
     record(0)
     model.learn(total_timesteps=args.steps, callback=Every())
-    if curve[-1]["steps"] != args.steps:
-        record(args.steps)
+    if curve[-1]["steps"] != Every.env_steps:
+        record(Every.env_steps)
     mins = (time.process_time() - t0) / 60.0
     title = (
         f"PPO on soccermdp/Team-v0, {args.robots} v {args.robots} against {args.opponent}, shaping, "

@@ -171,6 +171,7 @@ class MatchCore:
         self.memory: list[BallMemory] = []
         self.last_ball: list[tuple[float, float]] = []
         self.phi = 0.0
+        self._perception_rngs: list[np.random.Generator] = []
 
     # ------------------------------------------------------------------ episode
     def reset(self, seed: int) -> SimState:
@@ -190,6 +191,7 @@ class MatchCore:
             start = placed(start, c.placement, placement_rng(seed))
         self.keys = tuple(r.key for r in start.robots)  # the state's own key objects (fast paths)
         self.key_index = {id(k): i for i, k in enumerate(self.keys)}
+        self._perception_rngs = [self.streams.perception[k] for k in self.keys]
         self.state = start
         self.steps = 0
         keep = max(2, math.ceil(self.noise.perception.latency / 0.1) + 2)
@@ -203,8 +205,11 @@ class MatchCore:
         """A normalised action [vx, vy, omega, kick] in [-1, 1] as the body's command (docs/envs.md)."""
         return self.commands([action])[0]
 
-    def commands(self, actions: Sequence[np.ndarray] | np.ndarray) -> list[RobotCommand]:
-        """:meth:`command` of every action: NaN counts as 0, values are clipped to [-1, 1].
+    def commands(
+        self, actions: Sequence[np.ndarray] | Sequence[Sequence[float]] | np.ndarray
+    ) -> list[RobotCommand]:
+        """:meth:`command` of every action (an array or four floats): NaN counts as 0, values are
+        clipped to [-1, 1].
 
         Plain Python over the four numbers of each robot: for six robots cheaper than any
         array round trip (benchmarks/bench_envs.py).  A value inside [-1, 1] (every value a
@@ -215,7 +220,7 @@ class MatchCore:
         out = []
         add = out.append
         for row in actions:
-            vx, vy, w, k = row.tolist()
+            vx, vy, w, k = row.tolist() if isinstance(row, np.ndarray) else row
             if not -1.0 <= vx <= 1.0:
                 vx = 0.0 if vx != vx else (1.0 if vx > 1.0 else -1.0)
             if not -1.0 <= vy <= 1.0:
@@ -353,8 +358,7 @@ class MatchCore:
     def perceive(self, i: int) -> Perception:
         """Robot ``i``'s perception now (its team frame), as a brain in a match gets it."""
         assert self.streams is not None
-        key = self.keys[i]
         p, self.memory[i] = self.perceiver.perceive(
-            self.history, key, self.streams.perception[key], self.memory[i]
+            self.history, self.keys[i], self._perception_rngs[i], self.memory[i]
         )
         return p

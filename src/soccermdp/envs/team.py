@@ -15,7 +15,7 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
-from soccermdp.domain.sim.types import Brain, RobotKey
+from soccermdp.domain.sim.types import Brain
 from soccermdp.envs.core import EnvConfig, MatchCore
 from soccermdp.infra.team_loader import resolve_team
 
@@ -36,7 +36,7 @@ class TeamEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         self.action_space = spaces.Box(-1.0, 1.0, shape=(4 * n,), dtype=np.float32)
         self._home = range(n)
         self._away = range(n, 2 * n)
-        self._brains: dict[RobotKey, Brain] = {}
+        self._brains: list[Brain] = []  # AWAY's robots, in state order
 
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
@@ -46,19 +46,18 @@ class TeamEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         core = self.core
         core.reset(episode_seed)
         assert core.streams is not None
-        self._brains = {
-            core.keys[i]: self.opponent.make(
-                core.keys[i].number, core.preset, core.streams.brains[core.keys[i]]
-            )
+        self._brains = [
+            self.opponent.make(core.keys[i].number, core.preset, core.streams.brains[core.keys[i]])
             for i in self._away
-        }
+        ]
         return core.observations(self._home).reshape(-1), self._info()
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         core = self.core
-        made = core.commands(np.asarray(action, dtype=np.float64).reshape(core.n, 4))
-        for i in self._away:
-            made.append(self._brains[core.keys[i]].think(core.perceive(i))[0])
+        made = core.commands(np.asarray(action, dtype=np.float64).reshape(core.n, 4).tolist())
+        perceive = core.perceive
+        for i, brain in zip(self._away, self._brains, strict=True):
+            made.append(brain.think(perceive(i))[0])
         state, reward, terminated, truncated = core.step(core.held(made))
         if core.potential is not None:
             phi = 0.0 if terminated else core.home_potential(state)
