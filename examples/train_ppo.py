@@ -52,15 +52,16 @@ class Repeat(gymnasium.Wrapper):  # type: ignore[type-arg]
         self.k, self.gamma = k, gamma
 
     def step(self, action: Any) -> Any:
-        total, plain, scale = 0.0, 0.0, 1.0
-        for i in range(self.k):
+        total, plain, scale, steps = 0.0, 0.0, 1.0, 0
+        while True:
             obs, r, term, trunc, info = self.env.step(action)
+            steps += 1
             total += scale * float(r)
             plain += float(r)
             scale *= self.gamma
-            if term or trunc:
+            if term or trunc or steps == self.k:
                 break
-        info["steps"] = i + 1
+        info["steps"] = steps
         info["plain_reward"] = plain
         return obs, total, term, trunc, info
 
@@ -154,8 +155,12 @@ def main(argv: list[str] | None = None) -> int:
     ev = make_env(args)
     act_dim = ev.action_space.shape[0]
     rng = np.random.default_rng(args.seed)
+
+    def uniform(_obs: np.ndarray) -> np.ndarray:
+        return rng.uniform(-1.0, 1.0, act_dim).astype(np.float32)
+
     baselines = {
-        "random": evaluate(ev, lambda _o: rng.uniform(-1.0, 1.0, act_dim).astype(np.float32), args.eval_episodes),
+        "random": evaluate(ev, uniform, args.eval_episodes),
         "still": evaluate(ev, lambda _o: np.zeros(act_dim, dtype=np.float32), args.eval_episodes),
     }
     print(json.dumps({"baselines": baselines}), flush=True)
@@ -210,8 +215,12 @@ def main(argv: list[str] | None = None) -> int:
         f"evaluated on {args.eval_episodes} fixed seeds; {mins:.0f} CPU min"
     )
     plot(curve, baselines, args.out, title)
-    summary = {"args": {k: str(v) for k, v in vars(args).items()}, "baselines": baselines, "curve": curve,
-               "cpu_minutes": round(mins, 1)}
+    summary = {
+        "args": {k: str(v) for k, v in vars(args).items()},
+        "baselines": baselines,
+        "curve": curve,
+        "cpu_minutes": round(mins, 1),
+    }
     if args.json is not None:
         args.json.write_text(json.dumps(summary, indent=1) + "\n")
     print(json.dumps({"cpu_minutes": round(mins, 1), "final": curve[-1]}))

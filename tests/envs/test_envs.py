@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import warnings
 from typing import Any
@@ -14,7 +15,7 @@ from pettingzoo.test import parallel_api_test, parallel_seed_test
 
 import soccermdp
 import soccermdp.envs as envs
-from soccermdp.domain.sim.types import Side
+from soccermdp.domain.sim.types import STAND, Side
 from soccermdp.envs.core import HEAD, EnvConfig, MatchCore
 from soccermdp.errors import InputError
 
@@ -76,6 +77,16 @@ def test_team_env_takes_any_team_name_as_opponent() -> None:
     env.step(env.action_space.sample())
     with pytest.raises(InputError, match="unknown team"):
         gymnasium.make(envs.TEAM_ENV_ID, opponent="tiki-taka")
+
+
+def test_the_still_opponent_stands() -> None:
+    env: Any = gymnasium.make(envs.TEAM_ENV_ID, opponent="soccermdp.envs.team:still").unwrapped
+    env.reset(seed=1)
+    start = [(r.x, r.y, r.theta) for r in env.core.state.robots[3:]]
+    for _ in range(20):
+        env.step(env.action_space.sample())
+    assert all(r.command == STAND for r in env.core.state.robots[3:])
+    assert [(r.x, r.y, r.theta) for r in env.core.state.robots[3:]] == start
 
 
 def test_observations_are_in_each_robots_own_frame() -> None:
@@ -233,3 +244,32 @@ def test_bad_configuration_is_an_input_error() -> None:
     with pytest.raises(InputError, match="noise"):
         envs.parallel_env(noise="loud")
     assert HEAD == 15
+
+
+def test_the_engine_hooks_of_the_envs_agree_with_the_state() -> None:
+    """``Engine.advance`` takes a list in state order as it takes the mapping; ``Engine.arrays``
+    holds exactly the state's values (what the observations are built from)."""
+    a, b = MatchCore(EnvConfig(placement=0.2)), MatchCore(EnvConfig(placement=0.2))
+    a.reset(3)
+    b.reset(3)
+    assert a.state is not None
+    assert a.engine.arrays(a.state) is None  # not a state the engine made
+    rng = np.random.default_rng(2)
+    for _ in range(40):
+        cmds = a.commands(rng.uniform(-1, 1, size=(6, 4)))
+        sa, _, _, _ = a.step(cmds)
+        sb, _, _, _ = b.step(dict(zip(b.keys, cmds, strict=True)))
+        assert sa == sb
+        made = a.engine.arrays(sa)
+        assert made is not None
+        bodies, rob, kick_ticks = made
+        assert bodies[:4].tolist() == [sa.ball.x, sa.ball.y, sa.ball.vx, sa.ball.vy]
+        for i, r in enumerate(sa.robots):
+            assert bodies[4 + 4 * i : 6 + 4 * i].tolist() == [r.x, r.y]
+            assert rob[i, 0] == r.theta
+            assert (kick_ticks[i] > 0) == (r.kick_left > 0.0)
+        copy = dataclasses.replace(sa)  # equal, but not the engine's: observations from its fields
+        assert a.engine.arrays(copy) is None
+        np.testing.assert_array_equal(a.observations(range(6)), a._exact(copy))
+    with pytest.raises(ValueError, match="5 commands for 6 robots"):
+        a.step(cmds[:5])

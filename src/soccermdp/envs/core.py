@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -82,45 +82,6 @@ class EnvConfig:
 def agent_name(key: RobotKey) -> str:
     """``home_1`` ... ``away_3``."""
     return f"{key.side.value}_{key.number}"
-
-
-class HeldCommands(Mapping[RobotKey, RobotCommand]):
-    """Robot -> command for one step, looked up by the state's own key objects.
-
-    A dict would hash every :class:`RobotKey` (a dataclass of an enum: two Python-level hash
-    calls each) twice a step; the engine asks this mapping once per robot with the very key
-    objects of the state, so an identity lookup answers (equal keys still work, by search).
-    """
-
-    __slots__ = ("_cmds", "_index", "_keys")
-
-    def __init__(self, keys: Sequence[RobotKey], index: dict[int, int], cmds: list[RobotCommand]) -> None:
-        self._keys = keys
-        self._index = index
-        self._cmds = cmds
-
-    def __getitem__(self, key: RobotKey) -> RobotCommand:
-        i = self._index.get(id(key))
-        if i is None or self._keys[i] is not key:
-            i = next((j for j, k in enumerate(self._keys) if k == key), None)
-            if i is None:
-                raise KeyError(key)
-        return self._cmds[i]
-
-    def get(self, key: RobotKey, default: RobotCommand | None = None) -> RobotCommand | None:  # type: ignore[override]
-        i = self._index.get(id(key))
-        if i is not None and self._keys[i] is key:
-            return self._cmds[i]
-        try:
-            return self[key]
-        except KeyError:
-            return default
-
-    def __iter__(self) -> Iterator[RobotKey]:
-        return iter(self._keys)
-
-    def __len__(self) -> int:
-        return len(self._keys)
 
 
 class MatchCore:
@@ -217,7 +178,7 @@ class MatchCore:
         """
         fwd, back, side, turn, kick_max = self._limits
         cmd, kick = _command, _kick
-        out = []
+        out: list[RobotCommand] = []
         add = out.append
         for row in actions:
             vx, vy, w, k = row.tolist() if isinstance(row, np.ndarray) else row
@@ -232,12 +193,13 @@ class MatchCore:
             add(cmd(vx, vy * side, w * turn, kick(min(k, 1.0) * kick_max) if k > 0.0 else None))
         return out
 
-    def held(self, cmds: list[RobotCommand]) -> HeldCommands:
-        """``cmds`` (one per robot, state order) as the mapping :meth:`step` takes."""
-        return HeldCommands(self.keys, self.key_index, cmds)
-
-    def step(self, commands: Mapping[RobotKey, RobotCommand]) -> tuple[SimState, float, bool, bool]:
+    def step(
+        self, commands: Mapping[RobotKey, RobotCommand] | list[RobotCommand]
+    ) -> tuple[SimState, float, bool, bool]:
         """One decision period; (state, HOME's goal reward, terminated, truncated).
+
+        ``commands``: robot -> command, or (cheapest) a list of one command per robot in state
+        order, as :meth:`commands` makes it (``Engine.advance`` takes both).
 
         HOME's goal reward is +1 per goal it scored in the period, -1 per goal it conceded
         (AWAY's is its negation).

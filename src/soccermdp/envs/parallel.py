@@ -79,7 +79,7 @@ class SoccerParallelEnv(ParallelEnv):  # type: ignore[misc]
         stand = self._stand  # an agent without an action stands
         rows = [actions.get(a, stand) for a in agents]
         if len(agents) == self._size:  # every robot in play (the usual case): state order
-            commands: Mapping[RobotKey, RobotCommand] = core.held(core.commands(rows))
+            commands: Mapping[RobotKey, RobotCommand] | list[RobotCommand] = core.commands(rows)
         else:
             made = core.commands(rows)
             commands = {core.keys[self._index[a]]: c for a, c in zip(agents, made, strict=True)}

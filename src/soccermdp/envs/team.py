@@ -15,9 +15,22 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
-from soccermdp.domain.sim.types import Brain
+from soccermdp.domain.config import Preset
+from soccermdp.domain.sim.types import STAND, Annotation, Brain, Perception, RobotCommand
 from soccermdp.envs.core import EnvConfig, MatchCore
 from soccermdp.infra.team_loader import resolve_team
+
+
+class Still:
+    """A robot that stands where the referee put it: the weakest opponent, for a first curriculum."""
+
+    def think(self, perception: Perception) -> tuple[RobotCommand, Annotation]:
+        return STAND, Annotation(role="G" if perception.me.goalie else "P")
+
+
+def still(number: int, preset: Preset, rng: np.random.Generator) -> Still:
+    """Stands where the referee put it (``opponent="soccermdp.envs.team:still"``)."""
+    return Still()
 
 
 class TeamEnv(gymnasium.Env[np.ndarray, np.ndarray]):
@@ -58,7 +71,7 @@ class TeamEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         perceive = core.perceive
         for i, brain in zip(self._away, self._brains, strict=True):
             made.append(brain.think(perceive(i))[0])
-        state, reward, terminated, truncated = core.step(core.held(made))
+        state, reward, terminated, truncated = core.step(made)
         if core.potential is not None:
             phi = 0.0 if terminated else core.home_potential(state)
             reward += self.config.gamma * phi - core.phi

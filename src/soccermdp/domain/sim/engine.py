@@ -196,11 +196,15 @@ class Engine:
     def advance(
         self,
         state: SimState,
-        commands: Mapping[RobotKey, RobotCommand] | None,
+        commands: Mapping[RobotKey, RobotCommand] | list[RobotCommand] | None,
         rng: np.random.Generator,
         ticks: int,
     ) -> SimState:
-        """``step`` applied ``ticks`` times with the same commands (see the module docstring)."""
+        """``step`` applied ``ticks`` times with the same commands (see the module docstring).
+
+        ``commands`` may also be a list of one command per robot in the state's order (what the
+        environments, ``soccermdp.envs``, pass: no key lookups).
+        """
         if ticks < 1:
             raise ValueError("ticks must be >= 1")
         reuse = self._wk is not None and state is self._last
@@ -215,6 +219,10 @@ class Engine:
             cmds = [r.command for r in robots]
         elif type(commands) is dict and len(commands) == len(keys) and all(map(operator.is_, commands, keys)):
             cmds = list(commands.values())  # what the lookups below give, without hashing the keys
+        elif isinstance(commands, list):
+            if len(commands) != len(keys):
+                raise ValueError(f"{len(commands)} commands for {len(keys)} robots")
+            cmds = list(commands)
         else:
             cmds = [commands.get(r.key, r.command) for r in robots]
         if not (len(cmds) == len(self._held) and all(map(operator.is_, cmds, self._held))):
