@@ -6,7 +6,8 @@
 One env step is one decision period (0.1 s, ten physics ticks) for all six robots of spl2009.
 The reference ("raw") plays the very same episodes: each starts from the kick-off state the
 environment itself made at its reset (made outside the clock), and the same actions, turned
-into commands beforehand, go straight to ``Engine.advance`` with the episode's own engine
+into commands beforehand (keyed by the state's own key objects, as a match passes them), go
+straight to ``Engine.advance`` with the episode's own engine
 stream, so both loops simulate the same trajectories (checked: the final states agree) and
 restart at the same steps.  The reference also does what a ``soccermdp match`` loop would do
 for the robots that are not the learner's: with a noise profile other than ``perfect`` every
@@ -24,11 +25,13 @@ allows it.
 from __future__ import annotations
 
 import argparse
+import gc
 import os
 import statistics
 import sys
 import time
 from collections import deque
+from collections.abc import Generator
 from typing import Any
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
@@ -39,7 +42,7 @@ import numpy as np
 import soccermdp.envs as envs
 from soccermdp.domain.sim.perception import BallMemory
 from soccermdp.domain.sim.state import SimState
-from soccermdp.domain.sim.types import Brain, RobotCommand, RobotKey
+from soccermdp.domain.sim.types import Brain
 from soccermdp.envs.core import EnvConfig, MatchCore
 from soccermdp.infra.team_loader import resolve_team
 
@@ -55,6 +58,19 @@ def machine() -> str:
 #: CPU seconds of this process: what the env costs, less disturbed by other load on a shared machine
 #: than wall time (the runs are single-threaded: NUMBA_NUM_THREADS=1, one core).
 _clock = time.process_time
+
+
+#: A timed loop: yields its CPU seconds so far after set-up and every ``chunk`` steps (its set-up
+#: untimed), returns its final state.
+Loop = Generator[float, None, SimState]
+
+
+def _settle() -> None:
+    """Before a timed loop: collect, then freeze what exists, so that neither loop pays for the
+    garbage collector walking the other's set-up (the raw loop's commands made beforehand)."""
+    gc.unfreeze()
+    gc.collect()
+    gc.freeze()
 
 
 def _actions(steps: int, agents: int, seed: int) -> np.ndarray:
@@ -79,8 +95,8 @@ class Env:
     def reset(self, seed: int | None = None) -> None:
         self.env.reset(seed=seed)
 
-    def run(self, acts: np.ndarray, seed: int) -> tuple[float, SimState]:
-        """CPU seconds for ``len(acts)`` env steps (resets included), and the final state."""
+    def run(self, acts: np.ndarray, seed: int, chunk: int) -> Loop:
+        """``len(acts)`` env steps (resets included); see :data:`Loop`."""
         env, n = self.env, self.core.n
         if self.opponent is None:
             names = env.possible_agents
@@ -88,26 +104,30 @@ class Env:
         else:
             per_step = [a[:n].reshape(-1) for a in acts]
         self.reset(seed)
+        t = 0.0
+        yield t  # set up
         t0 = _clock()
-        if self.opponent is None:
-            for actions in per_step:
+        for i, actions in enumerate(per_step, 1):
+            if self.opponent is None:
                 env.step(actions)
                 if not env.agents:
                     env.reset()
-        else:
-            for a in per_step:
-                _, _, term, trunc, _ = env.step(a)
+            else:
+                _, _, term, trunc, _ = env.step(actions)
                 if term or trunc:
                     env.reset()
-        t = _clock() - t0
+            if i % chunk == 0:
+                t += _clock() - t0
+                yield t
+                t0 = _clock()
+        t += _clock() - t0
+        yield t
         assert self.core.state is not None
-        return t, self.core.state
+        return self.core.state
 
 
-def raw_engine(
-    config: EnvConfig, opponent: str | None, acts: np.ndarray, seed: int
-) -> tuple[float, SimState]:
-    """CPU seconds for the same episodes on ``Engine.advance`` (see the module docstring)."""
+def raw_engine(config: EnvConfig, opponent: str | None, acts: np.ndarray, seed: int, chunk: int) -> Loop:
+    """The same episodes on ``Engine.advance`` (see the module docstring); see :data:`Loop`."""
     side = Env(config, opponent)
     core = side.core
     team = resolve_team(opponent) if opponent is not None else None
@@ -119,12 +139,12 @@ def raw_engine(
     t = 0.0
     i = 0
     side.reset(seed)
+    yield t  # set up
     while True:  # one episode per pass; everything outside the timed loop is set-up
         assert core.state is not None
         assert core.streams is not None
         state, streams, ticks = core.state, core.streams, core.ticks
         keys = list(core.keys)
-        plans: list[dict[RobotKey, RobotCommand]] = [dict(zip(keys, c, strict=False)) for c in made[i:]]
         history: deque[SimState] = deque([state], maxlen=core.history.maxlen)
         memory = [BallMemory() for _ in keys]
         per_rng = [streams.perception[k] for k in keys]
@@ -135,6 +155,9 @@ def raw_engine(
         mine = range(learners) if noisy else range(0)
         advance, engine_rng = core.engine.advance, streams.engine
         steps, done = 0, False
+        # robot -> command keyed by the state's own key objects, as a match passes them (the
+        # engine's fast path: no hashing); the opponents' commands are added to them
+        plans = [dict(zip(keys, c, strict=False)) for c in made[i:]]
         t0 = _clock()
         for cmds in plans:
             for j in mine:  # what each of these robots' brains would get in a match
@@ -145,14 +168,45 @@ def raw_engine(
             state = advance(state, cmds, engine_rng, ticks)
             history.append(state)
             steps += 1
+            if (i + steps) % chunk == 0:
+                t += _clock() - t0
+                yield t
+                t0 = _clock()
             if steps >= core.max_steps or any(e.kind == "goal" for e in state.events):
                 done = True
                 break
         t += _clock() - t0
         i += steps
         if i >= len(acts) or not done:
-            return t, state
+            yield t
+            return state
         side.reset()
+
+
+def paired(raw: Loop, env: Loop, raw_first: bool) -> tuple[float, float, SimState, SimState]:
+    """Both loops, interleaved chunk by chunk (so both see the same machine load): CPU seconds
+    of each and their final states.  Set-up first, then a garbage collection that freezes what
+    exists, so that neither pays for the collector walking the other's set-up."""
+    loops = [raw, env] if raw_first else [env, raw]
+    times, finals = [0.0, 0.0], [None, None]
+    for g in loops:
+        next(g)
+    _settle()
+    live = [True, True]
+    while any(live):
+        for k, g in enumerate(loops):
+            if live[k]:
+                try:
+                    times[k] = next(g)
+                except StopIteration as stop:
+                    finals[k], live[k] = stop.value, False
+    gc.unfreeze()
+    if not raw_first:
+        times.reverse()
+        finals.reverse()
+    assert finals[0] is not None
+    assert finals[1] is not None
+    return times[0], times[1], finals[0], finals[1]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -160,6 +214,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--steps", type=int, default=2000)
     ap.add_argument("--only", default=None, help="only the rows whose label contains this")
+    ap.add_argument("--chunk", type=int, default=100, help="steps each loop runs before the other's turn")
     args = ap.parse_args(argv)
     if hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
@@ -178,16 +233,16 @@ def main(argv: list[str] | None = None) -> int:
     # warm up: numba's kernels, pymunk, the opponents' first decisions
     for _, cfg, opp in rows:
         a = _actions(50, 6, 0)
-        Env(cfg, opp).run(a, 0)
-        raw_engine(cfg, opp, a, 0)
+        paired(raw_engine(cfg, opp, a, 0, args.chunk), Env(cfg, opp).run(a, 0, args.chunk), True)
     print(f"| {'environment':30s} | raw steps/s | env steps/s | overhead | raw us/step | env us/step |")
     print(f"|{'-' * 32}|-------------|-------------|----------|-------------|-------------|")
     for label, cfg, opp in rows:
         raw_t, env_t = [], []
         for r in range(args.runs):
             acts = _actions(args.steps, 6, r)
-            rt, rs = raw_engine(cfg, opp, acts, r)  # interleaved: both see the same machine load
-            et, es = Env(cfg, opp).run(acts, r)
+            # interleaved chunk by chunk; which goes first alternates
+            raw_loop = raw_engine(cfg, opp, acts, r, args.chunk)
+            rt, et, rs, es = paired(raw_loop, Env(cfg, opp).run(acts, r, args.chunk), r % 2 == 0)
             if (rs.tick, rs.ball, [q.x for q in rs.robots]) != (es.tick, es.ball, [q.x for q in es.robots]):
                 raise AssertionError(f"{label}: the raw loop and the env simulated different matches")
             raw_t.append(rt)
