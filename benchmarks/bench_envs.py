@@ -172,7 +172,7 @@ def raw_engine(config: EnvConfig, opponent: str | None, acts: np.ndarray, seed: 
                 t += _clock() - t0
                 yield t
                 t0 = _clock()
-            if steps >= core.max_steps or any(e.kind == "goal" for e in state.events):
+            if steps >= core.max_steps or (state.events and any(e.kind == "goal" for e in state.events)):
                 done = True
                 break
         t += _clock() - t0
@@ -234,8 +234,11 @@ def main(argv: list[str] | None = None) -> int:
     for _, cfg, opp in rows:
         a = _actions(50, 6, 0)
         paired(raw_engine(cfg, opp, a, 0, args.chunk), Env(cfg, opp).run(a, 0, args.chunk), True)
-    print(f"| {'environment':30s} | raw steps/s | env steps/s | overhead | raw us/step | env us/step |")
-    print(f"|{'-' * 32}|-------------|-------------|----------|-------------|-------------|")
+    print(
+        f"| {'environment':30s} | raw steps/s | env steps/s | overhead | runs' range "
+        "| raw us/step | env us/step |"
+    )
+    print(f"|{'-' * 32}|-------------|-------------|----------|-------------|-------------|-------------|")
     for label, cfg, opp in rows:
         raw_t, env_t = [], []
         for r in range(args.runs):
@@ -248,10 +251,12 @@ def main(argv: list[str] | None = None) -> int:
             raw_t.append(rt)
             env_t.append(et)
         raw, env = statistics.median(raw_t), statistics.median(env_t)
-        ratio = statistics.median(e / r for e, r in zip(env_t, raw_t, strict=True))  # paired per run
+        ratios = [e / r - 1.0 for e, r in zip(env_t, raw_t, strict=True)]  # paired per run
+        ratio = statistics.median(ratios)
+        spread = f"{100 * min(ratios):+.0f}..{100 * max(ratios):+.0f}%"
         n = args.steps
         print(
-            f"| {label:30s} | {n / raw:11.0f} | {n / env:11.0f} | {100 * (ratio - 1):+7.1f}% "
+            f"| {label:30s} | {n / raw:11.0f} | {n / env:11.0f} | {100 * ratio:+7.1f}% | {spread:>11s} "
             f"| {1e6 * raw / n:11.1f} | {1e6 * env / n:11.1f} |",
             flush=True,
         )

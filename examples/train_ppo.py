@@ -134,6 +134,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--gamma", type=float, default=0.99, help="discount per 0.1 s step (default 0.99)")
     ap.add_argument("--repeat", type=int, default=5, help="env steps each action is held (default 5: 0.5 s)")
     ap.add_argument("--norm-reward", action="store_true", help="also scale rewards (VecNormalize)")
+    ap.add_argument("--n-steps", type=int, default=512, help="PPO's decisions per update (default 512)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--eval-every", type=int, default=15_000)
     ap.add_argument("--eval-episodes", type=int, default=30)
@@ -176,7 +177,15 @@ def main(argv: list[str] | None = None) -> int:
         gk = args.gamma**args.repeat
         venv = VecNormalize(venv, norm_obs=True, norm_reward=args.norm_reward, clip_obs=10.0, gamma=gk)
     # one decision holds its action for --repeat steps: the learner's discount per decision
-    model = PPO("MlpPolicy", venv, seed=args.seed, verbose=0, gamma=args.gamma**args.repeat, device="cpu")
+    model = PPO(
+        "MlpPolicy",
+        venv,
+        seed=args.seed,
+        verbose=0,
+        gamma=args.gamma**args.repeat,
+        n_steps=args.n_steps,
+        device="cpu",
+    )
     curve: list[dict[str, Any]] = []
 
     def policy(obs: np.ndarray) -> np.ndarray:
