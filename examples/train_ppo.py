@@ -141,7 +141,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-normalize", action="store_true", help="raw observations (no VecNormalize)")
     ap.add_argument("--out", type=Path, default=Path("ppo_learning_curve.png"), help="the learning curve PNG")
     ap.add_argument("--json", type=Path, default=None, help="write the numbers here too")
+    ap.add_argument("--plot-from", type=Path, default=None, help="only plot the lines a run printed")
     args = ap.parse_args(argv)
+    if args.plot_from is not None:
+        lines = [json.loads(x) for x in args.plot_from.read_text().splitlines() if x.startswith("{")]
+        base = next(x["baselines"] for x in lines if "baselines" in x)
+        points = [x for x in lines if "goal_difference" in x]
+        plot(points, base, args.out, f"{args.plot_from.name}: {points[-1]['cpu_minutes']:.0f} CPU min")
+        return 0
     try:
         import torch
         from stable_baselines3 import PPO
