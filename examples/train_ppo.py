@@ -1,14 +1,16 @@
 """Train a small policy on soccermdp/Team-v0 with stable-baselines3's PPO, and plot its learning curve.
 
-    python -m venv venv-sb3 && venv-sb3/bin/pip install torch stable-baselines3 -e '.[rl]'
-    venv-sb3/bin/python examples/train_ppo.py --out docs/figures/ppo_learning_curve.png
+    python -m venv venv-sb3 && venv-sb3/bin/pip install torch stable-baselines3 -e '.[rl]'  # CPU torch
+    venv-sb3/bin/python examples/train_ppo.py --out docs/figures/ppo_learning_curve.png \
+        --json docs/figures/ppo_learning_curve.json
 
-The set-up is small on purpose (docs/envs.md, "Training example", says why the first one did
-not learn): by default one robot a side (``--robots 1``: four action numbers, 17 observation
-numbers), the learner kicking off, 15 s episodes, against ``--opponent`` (default ``chaser``,
-whose only robot is then its goalie), with the ball-control value as potential-based shaping
-(docs/envs.md, "Rewards and shaping") and observations normalised by a running mean (SB3's
-``VecNormalize``; the rewards are not rescaled).
+The defaults are the run of docs/envs.md ("Training example", which also says why the first
+version of this script did not learn and what was tried): three robots a side (twelve action
+numbers), the learner kicking off, 20 s episodes, against ``soccermdp.envs.team:still`` (a team
+that stands where the referee put it), with the ball-control value as potential-based shaping
+(docs/envs.md, "Rewards and shaping"), each action held for 0.5 s (``--repeat 5``), observations
+normalised by a running mean (SB3's ``VecNormalize``; rewards not rescaled), and PPO's defaults
+but 512 decisions per update.
 
 Every ``--eval-every`` steps the policy (deterministic) plays the same ``--eval-episodes``
 episodes (fixed seeds 10000, 10001, ...), and so, once, do two baselines on the same seeds: a
@@ -113,8 +115,8 @@ def plot(curve: list[dict[str, Any]], baselines: dict[str, dict[str, float]], ou
     ):
         ax = fig.add_subplot(1, 2, k + 1)
         ax.plot(steps, [c[key] for c in curve], "o-", label="PPO (deterministic)")
-        for name, style in (("random", "--"), ("still", ":")):
-            ax.axhline(baselines[name][key], color="grey", ls=style, label=f"{name} policy")
+        for name, style, what in (("random", "--", "random policy"), ("still", ":", "standing team")):
+            ax.axhline(baselines[name][key], color="grey", ls=style, label=what)
         ax.set_xlabel("training steps (0.1 s each)")
         ax.set_ylabel(label)
         ax.legend(fontsize=7)
@@ -126,18 +128,18 @@ def plot(curve: list[dict[str, Any]], baselines: dict[str, dict[str, float]], ou
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--steps", type=int, default=150_000, help="training steps (default 150000)")
-    ap.add_argument("--opponent", default="chaser", help="the AWAY team (default chaser)")
-    ap.add_argument("--robots", type=int, default=1, help="robots a side (default 1)")
-    ap.add_argument("--episode-seconds", type=float, default=15.0, help="episode cut, s (default 15)")
+    ap.add_argument("--steps", type=int, default=400_000, help="env steps to train (default 400000)")
+    ap.add_argument("--opponent", default="soccermdp.envs.team:still", help="the AWAY team")
+    ap.add_argument("--robots", type=int, default=3, help="robots a side (default 3)")
+    ap.add_argument("--episode-seconds", type=float, default=20.0, help="episode cut, s (default 20)")
     ap.add_argument("--kickoff", default="home", help="home, away or alternate (default home)")
     ap.add_argument("--gamma", type=float, default=0.99, help="discount per 0.1 s step (default 0.99)")
     ap.add_argument("--repeat", type=int, default=5, help="env steps each action is held (default 5: 0.5 s)")
     ap.add_argument("--norm-reward", action="store_true", help="also scale rewards (VecNormalize)")
     ap.add_argument("--n-steps", type=int, default=512, help="PPO's decisions per update (default 512)")
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--eval-every", type=int, default=15_000)
-    ap.add_argument("--eval-episodes", type=int, default=30)
+    ap.add_argument("--eval-every", type=int, default=50_000, help="env steps (default 50000)")
+    ap.add_argument("--eval-episodes", type=int, default=20)
     ap.add_argument("--no-normalize", action="store_true", help="raw observations (no VecNormalize)")
     ap.add_argument("--out", type=Path, default=Path("ppo_learning_curve.png"), help="the learning curve PNG")
     ap.add_argument("--json", type=Path, default=None, help="write the numbers here too")
