@@ -126,6 +126,14 @@ def plot(curve: list[dict[str, Any]], baselines: dict[str, dict[str, float]], ou
     fig.savefig(str(out))
 
 
+def _title(a: dict[str, Any], minutes: float) -> str:
+    return (
+        f"PPO on soccermdp/Team-v0, {a['robots']} v {a['robots']} against {a['opponent']}, shaping, "
+        f"{float(a['episode_seconds']):g} s episodes, actions held {a['repeat']} steps, seed {a['seed']}; "
+        f"deterministic policy on {a['eval_episodes']} fixed seeds; {minutes:.0f} CPU min"
+    )
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=400_000, help="env steps to train (default 400000)")
@@ -145,11 +153,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", type=Path, default=None, help="write the numbers here too")
     ap.add_argument("--plot-from", type=Path, default=None, help="only plot the lines a run printed")
     args = ap.parse_args(argv)
-    if args.plot_from is not None:
-        lines = [json.loads(x) for x in args.plot_from.read_text().splitlines() if x.startswith("{")]
-        base = next(x["baselines"] for x in lines if "baselines" in x)
-        points = [x for x in lines if "goal_difference" in x]
-        plot(points, base, args.out, f"{args.plot_from.name}: {points[-1]['cpu_minutes']:.0f} CPU min")
+    if args.plot_from is not None:  # a --json file, or the lines a run printed
+        text = args.plot_from.read_text()
+        try:
+            done = json.loads(text)
+            base, points, a = done["baselines"], done["curve"], done["args"]
+            title = _title(a, points[-1]["cpu_minutes"])
+        except (json.JSONDecodeError, KeyError):
+            lines = [json.loads(x) for x in text.splitlines() if x.startswith("{")]
+            base = next(x["baselines"] for x in lines if "baselines" in x)
+            points = [x for x in lines if "goal_difference" in x]
+            title = f"{args.plot_from.name}: {points[-1]['cpu_minutes']:.0f} CPU min"
+        plot(points, base, args.out, title)
         return 0
     try:
         import torch
@@ -227,11 +242,7 @@ def main(argv: list[str] | None = None) -> int:
     if curve[-1]["steps"] != Every.env_steps:
         record(Every.env_steps)
     mins = (time.process_time() - t0) / 60.0
-    title = (
-        f"PPO on soccermdp/Team-v0, {args.robots} v {args.robots} against {args.opponent}, shaping, "
-        f"{args.episode_seconds:g} s episodes, kick-off {args.kickoff}, seed {args.seed}; "
-        f"evaluated on {args.eval_episodes} fixed seeds; {mins:.0f} CPU min"
-    )
+    title = _title({k: str(v) for k, v in vars(args).items()}, mins)
     plot(curve, baselines, args.out, title)
     summary = {
         "args": {k: str(v) for k, v in vars(args).items()},
