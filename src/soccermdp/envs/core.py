@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -167,7 +167,7 @@ class MatchCore:
         return self.commands([action])[0]
 
     def commands(
-        self, actions: Sequence[np.ndarray] | Sequence[Sequence[float]] | np.ndarray
+        self, actions: Iterable[np.ndarray] | Iterable[Sequence[float]] | np.ndarray
     ) -> list[RobotCommand]:
         """:meth:`command` of every action (an array or four floats): NaN counts as 0, values are
         clipped to [-1, 1].
@@ -190,7 +190,7 @@ class MatchCore:
                 w = 0.0 if w != w else (1.0 if w > 1.0 else -1.0)
             vx = vx * fwd if vx >= 0.0 else vx * back
             # NaN > 0 is False: no kick
-            add(cmd(vx, vy * side, w * turn, kick(min(k, 1.0) * kick_max) if k > 0.0 else None))
+            add(cmd(vx, vy * side, w * turn, kick((k if k < 1.0 else 1.0) * kick_max) if k > 0.0 else None))
         return out
 
     def step(

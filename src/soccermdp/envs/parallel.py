@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Mapping
+from itertools import repeat
 from typing import Any
 
 import numpy as np
@@ -77,7 +78,7 @@ class SoccerParallelEnv(ParallelEnv):  # type: ignore[misc]
         core = self.core
         agents = self.agents
         stand = self._stand  # an agent without an action stands
-        rows = [actions.get(a, stand) for a in agents]
+        rows = map(actions.get, agents, repeat(stand))
         if len(agents) == self._size:  # every robot in play (the usual case): state order
             commands: Mapping[RobotKey, RobotCommand] | list[RobotCommand] = core.commands(rows)
         else:
