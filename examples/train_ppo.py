@@ -129,7 +129,7 @@ def plot(curve: list[dict[str, Any]], baselines: dict[str, dict[str, float]], ou
 def _title(a: dict[str, Any], minutes: float) -> str:
     return (
         f"PPO on soccermdp/Team-v0, {a['robots']} v {a['robots']} against {a['opponent']}, shaping, "
-        f"{float(a['episode_seconds']):g} s episodes, actions held {a['repeat']} steps, seed {a['seed']}; "
+        f"{float(a['episode_seconds']):g} s episodes,\nactions held {a['repeat']} steps, seed {a['seed']}; "
         f"deterministic policy on {a['eval_episodes']} fixed seeds; {minutes:.0f} CPU min"
     )
 
