@@ -88,13 +88,17 @@ def keep_goal(
     clear_kick: tuple[float, float] | None = None,
     kick_distance: float = 3.0,
     params: GoalieParams = DEFAULT_GOALIE,
+    guard: Pose | None = None,
 ) -> GoalieAction:
-    """Guard, or clear with ``clear_kick`` = (direction, distance) if given, else the default."""
+    """Guard, or clear with ``clear_kick`` = (direction, distance) if given, else the default.
+
+    ``guard``: the team's own guarding pose (None: :func:`guard_point`'s arc).
+    """
     me = perception.me.pose
     if ball is not None and should_clear(field, me.point, ball, params):
         direction, distance = clear_kick if clear_kick is not None else (
             clear_direction(field, ball, params), kick_distance
         )
         return GoalieAction(approach_and_kick(perception, body, ball, direction, distance), True, ball)
-    pose = guard_point(field, ball, params)
+    pose = guard_point(field, ball, params) if guard is None else guard
     return GoalieAction(go_to(perception, body, pose, (), params.walk), False, pose.point)

@@ -49,6 +49,7 @@ from soccermdp.domain.skills.goalie import keep_goal, should_clear
 from soccermdp.domain.skills.goto import go_to
 from soccermdp.domain.skills.kick import approach_and_kick
 from soccermdp.domain.teams.base import GOALIE_NUMBER, TeamBrain, is_goalie
+from soccermdp.domain.teams.bhuman import goalie_pose
 from soccermdp.domain.teams.priority import formation_target
 from soccermdp.domain.teams.striker import shoot
 from soccermdp.errors import InputError
@@ -144,12 +145,18 @@ class MdpVariant:
     #: ... and its P(GOAL) of a shot from each cell in the MDP's goal transition, instead of
     #: MODEL.md's certain goal (only with ``learned``).
     learned_shots: bool = False
+    #: Where the goalie guards: "arc" (the shared skill: on the ball-to-goal-centre line, 0.35 m
+    #: out) or "bisector" (B-Human's goalkeeper: on the bisector of the posts' angle at the ball,
+    #: as far out as covers that angle with its reach; :func:`~soccermdp.domain.teams.bhuman.goalie_pose`).
+    goalie: str = "arc"
 
     def __post_init__(self) -> None:
         for key in ("commit_q", "commit_ball"):
             v = getattr(self, key)
             if not math.isfinite(v) or v < 0.0:
                 raise InputError(key, f"must be a finite number >= 0, got {v!r}")
+        if self.goalie not in ("arc", "bisector"):
+            raise InputError("goalie", f"must be 'arc' or 'bisector', got {self.goalie!r}")
 
 
 class MdpBrain(TeamBrain):
@@ -164,7 +171,9 @@ class MdpBrain(TeamBrain):
     def play(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
         on_field = clamp_ball(self.field, ball)  # the ball as the core sees it
         if self._guarding(perception, on_field):
-            act = keep_goal(perception, self.body, self.field, on_field, None, self.max_kick)
+            act = keep_goal(
+                perception, self.body, self.field, on_field, None, self.max_kick, guard=self._guard(on_field)
+            )
             return act.command, Annotation("G", positioning_target=act.target, mode="guard")
         me = perception.me.number
         situation = situation_of(perception, self.preset, ball)
@@ -200,7 +209,9 @@ class MdpBrain(TeamBrain):
             cmd = go_to(perception, self.body, Pose(t.x, t.y, heading))
             return cmd, Annotation("P", (), best, opp_kick, t, choice.mode, value=value_grid(d))
         top = ev.best_kick
-        act = keep_goal(perception, self.body, self.field, b, (top.angle, top.distance), self.max_kick)
+        act = keep_goal(
+            perception, self.body, self.field, b, (top.angle, top.distance), self.max_kick, guard=self._guard(b)
+        )
         if act.clearing:
             return act.command, Annotation(
                 "G",
@@ -212,6 +223,12 @@ class MdpBrain(TeamBrain):
                 value_grid(d),
             )
         return act.command, Annotation("G", (), best, opp_kick, act.target, "guard", value_grid(d))
+
+    def _guard(self, ball: Point) -> Pose | None:
+        """The goalie's guarding pose for the variant (None: the shared skill's arc)."""
+        if self.variant.goalie == "bisector":
+            return goalie_pose(self.field, ball)
+        return None
 
     def _guarding(self, perception: Perception, ball: Point) -> bool:
         """A goalie that will not clear acts on nothing the decision core says: it skips it.

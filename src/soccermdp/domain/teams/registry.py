@@ -132,6 +132,12 @@ _TEAMS: tuple[TeamSpec, ...] = (
         mdp_variant(MdpVariant(), {"align_time": ALIGN_TIME, "support_when_flat": True}),
     ),
     TeamSpec(
+        "mdp-keeper",
+        "mdp-support whose goalie guards like B-Human's: on the bisector of the posts' angle at the"
+        " ball, as far out as covers it with its reach",
+        mdp_variant(MdpVariant(goalie="bisector"), {"align_time": ALIGN_TIME, "support_when_flat": True}),
+    ),
+    TeamSpec(
         "mdp-learned",
         "mdp-aligned deciding with the learned ball-control model shipped in the package (possession"
         " from reach times, kick outcomes with interception; docs/learning.md)",
