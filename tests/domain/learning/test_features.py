@@ -71,8 +71,13 @@ def test_the_paper_feature_is_log_e_over_d() -> None:
     assert f[0, 1] == pytest.approx(math.log(f_opp_time(opp) / ft.T_MAX))
 
 
+def _robot(row: np.ndarray) -> tuple[float, float, float, bool]:
+    """A robot row (x, y, heading) as the reference takes it: not penalised."""
+    return float(row[0]), float(row[1]), float(row[2]), False
+
+
 def f_opp_time(opp: np.ndarray) -> float:
-    return ref.reach_time((*opp[0, 0], False), 0.0, 0.0, -FIELD.half_length, BODY)
+    return ref.reach_time(_robot(opp[0, 0]), 0.0, 0.0, -FIELD.half_length, BODY)
 
 
 @settings(max_examples=80, deadline=None)
@@ -143,7 +148,7 @@ def test_the_reach_time_in_numpy_is_the_reference() -> None:
     t, d = ft.reach_times(robots, point, 3.0, BODY)
     for k in range(5):
         for r in range(3):
-            want = ref.reach_time((*robots[k, r], False), point[k, 0], point[k, 1], 3.0, BODY)
+            want = ref.reach_time(_robot(robots[k, r]), point[k, 0], point[k, 1], 3.0, BODY)
             assert t[k, r] == pytest.approx(want, rel=1e-12)
             assert d[k, r] == pytest.approx(math.hypot(*(point[k] - robots[k, r, :2])))
 

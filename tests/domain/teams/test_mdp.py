@@ -242,3 +242,44 @@ def test_commitment_ends_when_the_ball_moved() -> None:
     _, later = wide.think(_view(own, 2, there))
     assert later.chosen_kick is not None
     assert later.chosen_kick.target != _decide(own, there).kicks.best_kick.target
+
+
+def _bisector_brain(number: int) -> MdpBrain:
+    brain = make_mdp(number, PRESET, np.random.default_rng(0))
+    brain.variant = MdpVariant(goalie="bisector")
+    return brain
+
+
+def test_bisector_goalie_guards_at_bhumans_pose_whether_or_not_it_decides() -> None:
+    from soccermdp.domain.teams.bhuman import goalie_pose
+
+    rng = np.random.default_rng(11)
+    seen = 0
+    for _ in range(40):
+        ball = Point(rng.uniform(-1.5, 3.0), rng.uniform(-1.8, 1.8))  # outside the clearing range
+        own = dict(OWN)
+        own[1] = Pose(-2.6, rng.uniform(-0.4, 0.4), 0.0)
+        _, ann = _bisector_brain(1).think(_view(own, 1, ball))
+        assert ann.mode == "guard"
+        want = goalie_pose(PRESET.field, ball).point
+        assert ann.positioning_target is not None
+        assert ann.positioning_target.distance_to(want) < 1e-12
+        _, arc = make_mdp(1, PRESET, np.random.default_rng(0)).think(_view(own, 1, ball))
+        seen += arc.positioning_target is not None and arc.positioning_target.distance_to(want) > 0.05
+    assert seen > 20  # the two guards differ: the variant is not the arc under another name
+    # a lone goalie decides (no field player to be kicker): it still guards at the bisector pose
+    alone = {1: OWN[1]}
+    ball = Point(1.0, 0.5)
+    _, ann = _bisector_brain(1).think(perception(alone[1], ball, [], OPP, number=1))
+    if ann.mode == "guard":
+        assert ann.positioning_target is not None
+        assert ann.positioning_target.distance_to(goalie_pose(PRESET.field, ball).point) < 1e-12
+
+
+def test_an_unknown_goalie_variant_is_refused_by_name() -> None:
+    import pytest
+
+    from soccermdp.errors import InputError
+
+    with pytest.raises(InputError, match="goalie"):
+        MdpVariant(goalie="sweeper")

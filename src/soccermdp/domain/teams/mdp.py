@@ -209,9 +209,8 @@ class MdpBrain(TeamBrain):
             cmd = go_to(perception, self.body, Pose(t.x, t.y, heading))
             return cmd, Annotation("P", (), best, opp_kick, t, choice.mode, value=value_grid(d))
         top = ev.best_kick
-        act = keep_goal(
-            perception, self.body, self.field, b, (top.angle, top.distance), self.max_kick, guard=self._guard(b)
-        )
+        clear = (top.angle, top.distance)
+        act = keep_goal(perception, self.body, self.field, b, clear, self.max_kick, guard=self._guard(b))
         if act.clearing:
             return act.command, Annotation(
                 "G",
