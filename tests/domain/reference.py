@@ -335,7 +335,8 @@ def one_kick(
 
 
 def block_point(
-    f: Field, z: XY, t: XY, blockers: Sequence[XY], radius: float, reach: float = 0.0
+    f: Field, z: XY, t: XY, blockers: Sequence[XY], radius: float, reach: float = 0.0,
+    speed: float = 0.0, deceleration: float = 0.5,
 ) -> XY | None:
     """Where a robot of ``blockers`` first stops the ball on its way from z towards t, if any.
 
@@ -345,6 +346,11 @@ def block_point(
     ``radius`` of it (distance < radius: radius 0 blocks nothing).  The perpendicular is
     measured from the ball, (b - z) - s u: the foot's absolute coordinates z + s u carry a
     rounding of ~1e-16 m, which would decide for a radius below it.
+
+    With ``speed`` > 0 a robot whose foot lies s m down the way has the time the ball takes
+    to get there to close in: the ball starts at v0 = sqrt(2 a d) (it rolls the kick's
+    distance d = |t - z| under deceleration a) and reaches s at the smaller root of
+    s = v0 tau - a tau^2 / 2; the radius there is ``radius`` + ``speed`` x tau.
     """
     (zx, zy), (tx, ty) = z, t
     ux, uy = tx - zx, ty - zy
@@ -362,7 +368,15 @@ def block_point(
         s = ((bx - zx) * ux + (by - zy) * uy) / length2
         if 0.0 < s <= end + 1e-12:
             rx, ry = bx - zx, by - zy
-            if math.hypot(rx - s * ux, ry - s * uy) < radius and (best is None or s < best[0]):
+            r = radius
+            if speed > 0.0:
+                d = math.sqrt(length2)
+                v0 = math.sqrt(2.0 * deceleration * d)
+                along = s * d  # metres down the way
+                disc = max(0.0, v0 * v0 - 2.0 * deceleration * along)
+                tau = (v0 - math.sqrt(disc)) / deceleration  # the smaller root
+                r = radius + speed * tau
+            if math.hypot(rx - s * ux, ry - s * uy) < r and (best is None or s < best[0]):
                 best = (s, (zx + s * ux, zy + s * uy))
     return None if best is None else best[1]
 
@@ -371,13 +385,15 @@ def blocked_kick(
     f: Field, g: Grid, v: Value, z: XY, theta: float, dist: float, own: Sequence[XY], opp: Sequence[XY],
     radius: float,
     reach: float = 0.0,
+    speed: float = 0.0,
+    deceleration: float = 0.5,
 ) -> tuple[float, float]:
     """(Q ours, Q theirs) of one kick when robots of the other team can stop it (docs/model.md)."""
     t, _, qu, qt, _ = one_kick(f, g, v, z, theta, dist, own, opp)
-    stop = block_point(f, z, t, opp, radius, reach)  # our kick, stopped by an opponent: they play on
+    stop = block_point(f, z, t, opp, radius, reach, speed, deceleration)  # ours, stopped: they play on
     if stop is not None:
         qu = interpolate(g, v.opp, *stop)
-    stop = block_point(f, z, t, own, radius, reach)  # their kick, stopped by one of us
+    stop = block_point(f, z, t, own, radius, reach, speed, deceleration)  # theirs, stopped by one of us
     if stop is not None:
         qt = interpolate(g, v.own, *stop)
     return qu, qt
@@ -396,6 +412,8 @@ def scattered_kicks(
     distance_sd: float,
     block_radius: float = 0.0,
     block_reach: float = 0.0,
+    intercept_speed: float = 0.0,
+    ball_deceleration: float = 0.5,
 ) -> list[tuple[float, float]]:
     """(Q ours, Q theirs) of every kick averaged over its scatter (docs/model.md).
 
@@ -414,7 +432,8 @@ def scattered_kicks(
                 for nd, wd in nodes:
                     d = max(0.0, dist * (1.0 + distance_sd * nd))
                     u, th = blocked_kick(
-                        f, g, v, z, theta + angle_sd * na, d, own, opp, block_radius, block_reach
+                        f, g, v, z, theta + angle_sd * na, d, own, opp, block_radius, block_reach,
+                        intercept_speed, ball_deceleration,
                     )
                     qu += wa * wd * u
                     qt += wa * wd * th

@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 
 from soccermdp.domain.config import DecisionParams
 from soccermdp.domain.decision import Decision, decide
+from soccermdp.domain.frame import Point
 from soccermdp.domain.kicking import evaluate_kicks
 from soccermdp.domain.situation import Situation
 from soccermdp.errors import InputError
@@ -214,3 +215,90 @@ def test_a_shot_at_the_goalie_is_blocked_and_one_beside_it_is_not() -> None:
     # the opponents' kicks are blocked by us: theirs straight through our robot at (0.8, 0)
     back = 12 * ns + 0  # 180 degrees, 0.75 m from (1.0, 0): through (0.8, 0)
     assert blocked.q_them[back] != ideal.q_them[back]
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    strat.situations(), st.floats(0.0, 0.4), st.floats(0.0, 3.0), st.floats(0.0, 1.0), st.floats(0.05, 2.0)
+)
+def test_interception_equals_the_reference(
+    c: strat.Case, radius: float, reach: float, speed: float, decel: float
+) -> None:
+    s = strat.to_situation(c)
+    p = replace(
+        s.params, block_radius=radius, block_reach=reach, intercept_speed=speed, ball_deceleration=decel
+    )
+    d = decide(replace(s, params=p))
+    r = strat.to_reference(c, strat.ref_value(d.value))
+    expect = ref.scattered_kicks(
+        strat.ref_field(c.field), r.grid, r.value, c.ball, c.params.kicks, c.params.angles,
+        strat.on_field_xy(c.own), strat.on_field_xy(c.opp), 0.0, 0.0, block_radius=radius, block_reach=reach,
+        intercept_speed=speed, ball_deceleration=decel,
+    )
+    for k, (qu, qt) in enumerate(expect):
+        assert float(d.kicks.q_us[k]) == pytest.approx(qu, abs=EXACT)
+        assert float(d.kicks.q_them[k]) == pytest.approx(qt, abs=EXACT)
+
+
+@settings(max_examples=25, deadline=None)
+@given(strat.situations(), st.floats(0.01, 0.3), st.floats(0.01, 0.5), st.floats(0.01, 0.5))
+def test_a_faster_interceptor_blocks_at_least_the_same_kicks(
+    c: strat.Case, radius: float, slow: float, extra: float
+) -> None:
+    """Monotone: a robot that closes in faster stops every kick a slower one stops (same V)."""
+    s = strat.to_situation(c)
+    base = decide(s)
+    r = strat.to_reference(c, strat.ref_value(base.value))
+    z = ref.clamp_to_field(strat.ref_field(c.field), *c.ball)
+    field, opp = strat.ref_field(c.field), strat.on_field_xy(c.opp)
+    for a in range(c.params.angles):
+        theta = a * (2.0 * math.pi / c.params.angles)
+        for dist in sorted(c.params.kicks):
+            t, *_ = ref.one_kick(field, r.grid, r.value, z, theta, dist, strat.on_field_xy(c.own), opp)
+            if ref.block_point(field, z, t, opp, radius, 0.0, slow) is not None:
+                assert ref.block_point(field, z, t, opp, radius, 0.0, slow + extra) is not None
+
+
+def test_interception_saves_a_slow_long_shot_and_lets_a_close_one_in() -> None:
+    """Their goalie at (2.7, 0.2), 1.7 m down a 3 m shot from (1, 0) at 15 degrees and 0.25 m
+    off its path: a fixed 0.15 m body misses the shot; closing at 0.2 m/s for the ~1.2 s the
+    ball takes to get there, it stops it."""
+    s = strat.to_situation(strat.Case(
+        strat.FieldCase(6.0, 4.0, 1.4),
+        strat.ParamsCase(0.5, 0.9, (0.75, 1.5, 2.25, 3.0), 24, 0.0),
+        (1.0, 0.0),
+        (strat.RobotCase(2, 0.8, 0.0),),
+        (strat.RobotCase(1, 2.7, 0.2, goalie=True), strat.RobotCase(2, -1.0, 1.0)),
+    ))
+    body = replace(s.params, block_radius=0.15)
+    fixed = decide(replace(s, params=body)).kicks
+    closing = decide(replace(s, params=replace(body, intercept_speed=0.2))).kicks
+    ns = fixed.distances.shape[0]
+    beside = 1 * ns + 3  # 15 degrees, 3 m: into the goal, past the goalie's left
+    u = (math.cos(math.radians(15.0)), math.sin(math.radians(15.0)))
+    along = 1.7 * u[0] + 0.2 * u[1]
+    off = abs(-1.7 * u[1] + 0.2 * u[0])
+    v0 = math.sqrt(2 * 0.5 * 3.0)
+    tau = (v0 - math.sqrt(v0 * v0 - 2 * 0.5 * along)) / 0.5
+    assert 0.15 < off < 0.15 + 0.2 * tau  # the geometry the test is about
+    assert fixed.q_us[beside] == 1.0
+    assert closing.q_us[beside] < 0.5
+    # with the ball 0.45 m from the goalie, a shot past it has too little time to be closed
+    near = replace(s, ball=Point(2.3, 0.0))
+    assert decide(replace(near, params=replace(body, intercept_speed=0.2))).kicks.q_us.max() == 1.0
+
+
+def test_interception_only_is_blocking_and_leaves_the_paper_path() -> None:
+    assert DecisionParams(intercept_speed=0.2).blocking
+    assert DecisionParams(block_radius=0.1).blocking
+    assert not DecisionParams().blocking
+
+
+@pytest.mark.parametrize(
+    ("key", "value"),
+    [("intercept_speed", -0.1), ("intercept_speed", math.inf), ("ball_deceleration", 0.0),
+     ("ball_deceleration", math.nan)],
+)
+def test_bad_interception_names_its_key(key: str, value: float) -> None:
+    with pytest.raises(InputError, match=key):
+        DecisionParams(**{key: value})  # type: ignore[arg-type]

@@ -91,6 +91,14 @@ class DecisionParams:
     #: the whole path).  A robot standing at the ball blocks at once; farther down the path it
     #: has time to be missed or to move, which ``block_radius`` alone ignores.
     block_reach: float = 0.0
+    #: How fast (m/s) a robot closes on a kick while the ball rolls past it: the block radius
+    #: grows by this x the ball's time to get there (0, the default: a fixed radius).  A robot
+    #: at the ball has no time; a goalie 2 s down a slow shot's path has 2 s (docs/model.md,
+    #: "Interception").
+    intercept_speed: float = 0.0
+    #: The ball's rolling deceleration (m/s^2) the interception times assume (the simulator's
+    #: carpet: 0.5).
+    ball_deceleration: float = 0.5
     #: Seconds our kicker needs per radian it must walk round the ball to line up a kick; while
     #: it does, the nearest opponent races it to the ball (docs/model.md, "Lining up costs
     #: time").  0, the default, is MODEL.md: every kick is taken at once.
@@ -121,10 +129,21 @@ class DecisionParams:
             ("kick_distance_sd", self.kick_distance_sd, 0.5),
             ("block_radius", self.block_radius, 2.0),
             ("block_reach", self.block_reach, 20.0),
+            ("intercept_speed", self.intercept_speed, 20.0),
             ("align_time", self.align_time, 30.0),
         ):
             if not math.isfinite(v) or not 0.0 <= v <= top:
                 raise InputError(key, f"must be a number in [0, {top:g}], got {v!r}")
+
+        if not math.isfinite(self.ball_deceleration) or not 0.0 < self.ball_deceleration <= 100.0:
+            raise InputError(
+                "ball_deceleration", f"must be a number in (0, 100], got {self.ball_deceleration!r}"
+            )
+
+    @property
+    def blocking(self) -> bool:
+        """Whether robots can stop kicks on their way (False: MODEL.md, paths are never blocked)."""
+        return self.block_radius > 0.0 or self.intercept_speed > 0.0
 
     @property
     def scatter(self) -> bool:

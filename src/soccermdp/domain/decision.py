@@ -70,7 +70,7 @@ def decide(
     f, params = situation.field, situation.params
     grid = grid_for(f, params)
     own_xy, opp_xy = situation.own_xy, situation.opp_xy
-    if params.block_radius <= 0.0 and not params.scatter:  # the paper's kicks: one compiled call
+    if not params.blocking and not params.scatter:  # the paper's kicks: one compiled call
         value, kicks, d_own, d_opp = _solve_and_kick(situation, grid, start)
     else:
         value = mdp.solve(grid, own_xy, opp_xy, params.gamma, start)

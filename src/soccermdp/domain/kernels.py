@@ -212,6 +212,8 @@ def block_kicks(
     dx: float,
     dy: float,
     reach: float = 0.0,
+    speed: float = 0.0,
+    deceleration: float = 0.5,
 ) -> int:
     """Kicks whose path passes a blocker stop there: Q becomes ``v`` at the blocking point.
 
@@ -225,6 +227,10 @@ def block_kicks(
     ``v`` is the value layer of the team that then plays the ball (the blocker's).  ``q``
     is changed in place; returns how many kicks were blocked.  ``reach`` > 0 limits the
     blocking part of the path to its first ``reach`` m (t <= reach / |path|).
+    ``speed`` > 0 lets a robot close in while the ball rolls: at the point s m down the path
+    the radius grows by ``speed`` x tau(s), the time the ball (struck to roll the kick's ideal
+    distance |path| and slowed by ``deceleration``) takes to get there,
+    tau(s) = (v0 - sqrt(v0^2 - 2 a s)) / a with v0 = sqrt(2 a |path|).
     """
     blocked = 0
     for k in range(targets.shape[0]):
@@ -242,8 +248,10 @@ def block_kicks(
             t_end = min(t_end, (half_width - by) / uy)
         elif by + uy < -half_width:
             t_end = min(t_end, (-half_width - by) / uy)
+        length = math.sqrt(ll)
         if reach > 0.0:
-            t_end = min(t_end, reach / math.sqrt(ll))
+            t_end = min(t_end, reach / length)
+        v0 = math.sqrt(2.0 * deceleration * length)
         first = math.inf
         px = py = 0.0
         for m in range(blockers.shape[0]):
@@ -254,7 +262,11 @@ def block_kicks(
                 continue
             ex = rx - t * ux
             ey = ry - t * uy
-            if math.hypot(ex, ey) < radius:
+            r = radius
+            if speed > 0.0:
+                left = max(0.0, v0 * v0 - 2.0 * deceleration * t * length)
+                r += speed * (v0 - math.sqrt(left)) / deceleration
+            if math.hypot(ex, ey) < r:
                 first = t
                 px = bx + t * ux
                 py = by + t * uy

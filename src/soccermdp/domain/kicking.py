@@ -211,14 +211,19 @@ def evaluate_kicks(
     v0, v1 = value.own, value.opp
     x0, y0 = g.x0, g.y0
     block, reach = params.block_radius, params.block_reach
+    speed, decel = params.intercept_speed, params.ball_deceleration
 
     def values(d: np.ndarray, a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         t, qu, qt, o = kernels.kick_values(
             z.x, z.y, d, a, hl, hw, hg, v0, v1, x0, y0, g.dx, g.dy, own_xy, opp_xy,
         )
-        if block > 0.0:  # our kick stopped by an opponent: they play it (layer 1)
-            kernels.block_kicks(z.x, z.y, t, qu, opp_xy, block, hl, hw, v1, x0, y0, g.dx, g.dy, reach)
-            kernels.block_kicks(z.x, z.y, t, qt, own_xy, block, hl, hw, v0, x0, y0, g.dx, g.dy, reach)
+        if params.blocking:  # our kick stopped by an opponent: they play it (layer 1)
+            kernels.block_kicks(
+                z.x, z.y, t, qu, opp_xy, block, hl, hw, v1, x0, y0, g.dx, g.dy, reach, speed, decel
+            )
+            kernels.block_kicks(
+                z.x, z.y, t, qt, own_xy, block, hl, hw, v0, x0, y0, g.dx, g.dy, reach, speed, decel
+            )
         return t, qu, qt, o
 
     targets, q_us, q_them, outcomes = values(dists, angles)

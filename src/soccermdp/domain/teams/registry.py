@@ -8,7 +8,7 @@ from typing import Protocol
 import numpy as np
 
 from soccermdp.domain.config import Preset
-from soccermdp.domain.sim.types import BodySpec, Brain
+from soccermdp.domain.sim.types import BALL_RADIUS, BodySpec, Brain
 from soccermdp.domain.teams.bhuman import make_bhuman
 from soccermdp.domain.teams.chaser import make_chaser
 from soccermdp.domain.teams.compact import make_compact
@@ -60,6 +60,13 @@ CLOSE_BLOCK_REACH = 0.5
 #: match logs (approaches turning 60 degrees or more took ~2 s longer than straight ones for a
 #: ~80 degree turn; docs/results.md), not tuned on results.
 ALIGN_TIME = 1.5
+
+#: ``mdp-intercept``: a robot stops a kick when its centre comes within body + ball radius of
+#: the ball's path (0.1525 m), closing in at walking speed (0.2 m/s, a NAO's ``max_forward``)
+#: for as long as the ball takes to get there.  Both are the simulated bodies' own numbers,
+#: not tuned.
+INTERCEPT_RADIUS = BodySpec().radius + BALL_RADIUS
+INTERCEPT_SPEED = BodySpec().max_forward
 
 _TEAMS: tuple[TeamSpec, ...] = (
     TeamSpec(
@@ -138,6 +145,18 @@ _TEAMS: tuple[TeamSpec, ...] = (
         mdp_variant(MdpVariant(goalie="bisector"), {"align_time": ALIGN_TIME, "support_when_flat": True}),
     ),
     TeamSpec(
+        "mdp-intercept",
+        "mdp-support whose kicks can be intercepted: a robot within body + ball radius of the path,"
+        f" closing at {INTERCEPT_SPEED:g} m/s while the ball rolls there, stops it (docs/model.md)",
+        mdp_variant(
+            MdpVariant(),
+            {
+                "align_time": ALIGN_TIME, "support_when_flat": True,
+                "block_radius": INTERCEPT_RADIUS, "intercept_speed": INTERCEPT_SPEED,
+            },
+        ),
+    ),
+    TeamSpec(
         "mdp-learned",
         "mdp-aligned deciding with the learned ball-control model shipped in the package (possession"
         " from reach times, kick outcomes with interception; docs/learning.md)",
@@ -201,6 +220,7 @@ _TEAMS: tuple[TeamSpec, ...] = (
 #: Decision parameters a sweep variant ``mdp@gamma=0.8,cell=0.25`` may set.
 DECISION_KEYS = (
     "gamma", "cell", "min_reach", "kick_angle_sd", "kick_distance_sd", "block_radius", "block_reach",
+    "intercept_speed",
     "align_time",
 )
 #: The kicker's commitment (:class:`MdpVariant`), settable the same way.
