@@ -157,6 +157,17 @@ _TEAMS: tuple[TeamSpec, ...] = (
         ),
     ),
     TeamSpec(
+        "mdp-keeper-intercept",
+        "mdp-keeper (B-Human's bisector goalie) whose kicks can be intercepted as mdp-intercept's",
+        mdp_variant(
+            MdpVariant(goalie="bisector"),
+            {
+                "align_time": ALIGN_TIME, "support_when_flat": True,
+                "block_radius": INTERCEPT_RADIUS, "intercept_speed": INTERCEPT_SPEED,
+            },
+        ),
+    ),
+    TeamSpec(
         "mdp-learned",
         "mdp-aligned deciding with the learned ball-control model shipped in the package (possession"
         " from reach times, kick outcomes with interception; docs/learning.md)",
