@@ -387,13 +387,20 @@ def blocked_kick(
     reach: float = 0.0,
     speed: float = 0.0,
     deceleration: float = 0.5,
+    own_blockers: Sequence[XY] | None = None,
+    opp_blockers: Sequence[XY] | None = None,
 ) -> tuple[float, float]:
-    """(Q ours, Q theirs) of one kick when robots of the other team can stop it (docs/model.md)."""
+    """(Q ours, Q theirs) of one kick when robots of the other team can stop it (docs/model.md).
+
+    ``own_blockers``/``opp_blockers``: the robots that can stop a kick (default: all of them).
+    """
     t, _, qu, qt, _ = one_kick(f, g, v, z, theta, dist, own, opp)
-    stop = block_point(f, z, t, opp, radius, reach, speed, deceleration)  # ours, stopped: they play on
+    theirs = opp if opp_blockers is None else opp_blockers
+    ours = own if own_blockers is None else own_blockers
+    stop = block_point(f, z, t, theirs, radius, reach, speed, deceleration)  # ours, stopped: they play on
     if stop is not None:
         qu = interpolate(g, v.opp, *stop)
-    stop = block_point(f, z, t, own, radius, reach, speed, deceleration)  # theirs, stopped by one of us
+    stop = block_point(f, z, t, ours, radius, reach, speed, deceleration)  # theirs, stopped by one of us
     if stop is not None:
         qt = interpolate(g, v.own, *stop)
     return qu, qt
@@ -414,6 +421,8 @@ def scattered_kicks(
     block_reach: float = 0.0,
     intercept_speed: float = 0.0,
     ball_deceleration: float = 0.5,
+    own_blockers: Sequence[XY] | None = None,
+    opp_blockers: Sequence[XY] | None = None,
 ) -> list[tuple[float, float]]:
     """(Q ours, Q theirs) of every kick averaged over its scatter (docs/model.md).
 
@@ -433,7 +442,7 @@ def scattered_kicks(
                     d = max(0.0, dist * (1.0 + distance_sd * nd))
                     u, th = blocked_kick(
                         f, g, v, z, theta + angle_sd * na, d, own, opp, block_radius, block_reach,
-                        intercept_speed, ball_deceleration,
+                        intercept_speed, ball_deceleration, own_blockers, opp_blockers,
                     )
                     qu += wa * wd * u
                     qt += wa * wd * th

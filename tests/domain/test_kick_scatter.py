@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from soccermdp.domain.config import DecisionParams
 from soccermdp.domain.decision import Decision, decide
-from soccermdp.domain.frame import Point
+from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.kicking import evaluate_kicks
 from soccermdp.domain.situation import Situation
 from soccermdp.errors import InputError
@@ -302,3 +302,39 @@ def test_interception_only_is_blocking_and_leaves_the_paper_path() -> None:
 def test_bad_interception_names_its_key(key: str, value: float) -> None:
     with pytest.raises(InputError, match=key):
         DecisionParams(**{key: value})  # type: ignore[arg-type]
+
+
+def _goalies(robots: tuple[strat.RobotCase, ...]) -> list[tuple[float, float]]:
+    return [(r.x, r.y) for r in robots if r.goalie and not r.penalised]
+
+
+@settings(max_examples=40, deadline=None)
+@given(strat.situations(), st.floats(0.01, 0.4), st.floats(0.0, 0.5))
+def test_goalie_only_blocking_equals_the_reference(c: strat.Case, radius: float, speed: float) -> None:
+    s = strat.to_situation(c)
+    p = replace(s.params, block_radius=radius, intercept_speed=speed, block_goalie_only=True)
+    d = decide(replace(s, params=p))
+    r = strat.to_reference(c, strat.ref_value(d.value))
+    expect = ref.scattered_kicks(
+        strat.ref_field(c.field), r.grid, r.value, c.ball, c.params.kicks, c.params.angles,
+        strat.on_field_xy(c.own), strat.on_field_xy(c.opp), 0.0, 0.0, block_radius=radius,
+        intercept_speed=speed, own_blockers=_goalies(c.own), opp_blockers=_goalies(c.opp),
+    )
+    for k, (qu, qt) in enumerate(expect):
+        assert float(d.kicks.q_us[k]) == pytest.approx(qu, abs=EXACT)
+        assert float(d.kicks.q_them[k]) == pytest.approx(qt, abs=EXACT)
+
+
+def test_only_the_goalie_blocks_a_shot_and_a_field_player_on_the_path_does_not() -> None:
+    s = _shot_at_goalie_situation()  # their goalie at (2.7, 0), their field player 2 at (-1, 1)
+    field_player_on_path = replace(
+        s, opp=(s.opp[0], replace(s.opp[1], pose=Pose(1.8, 0.22, 3.0))), ball=Point(1.0, 0.0)
+    )
+    p = replace(s.params, block_radius=0.2, block_goalie_only=True)
+    every = decide(replace(field_player_on_path, params=replace(p, block_goalie_only=False))).kicks
+    goalie = decide(replace(field_player_on_path, params=p)).kicks
+    ns = goalie.distances.shape[0]
+    straight, beside = 0 * ns + 3, 1 * ns + 3  # at the goalie; 15 degrees, past field player 2
+    assert goalie.q_us[straight] < 0.5  # the goalie saves a shot straight at it
+    assert every.q_us[beside] < 0.5  # every robot blocks: field player 2 stands on that path
+    assert goalie.q_us[beside] == 1.0  # goalie only: the field player lets it through

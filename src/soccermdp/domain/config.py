@@ -99,6 +99,10 @@ class DecisionParams:
     #: The ball's rolling deceleration (m/s^2) the interception times assume (the simulator's
     #: carpet: 0.5).
     ball_deceleration: float = 0.5
+    #: Only goalies block (``block_radius``/``intercept_speed`` apply to the other team's goalie
+    #: alone): a shot must beat the goalkeeper, while passes and dribbles past field players
+    #: keep MODEL.md's values (False: every robot of the other team blocks).
+    block_goalie_only: bool = False
     #: Seconds our kicker needs per radian it must walk round the ball to line up a kick; while
     #: it does, the nearest opponent races it to the ball (docs/model.md, "Lining up costs
     #: time").  0, the default, is MODEL.md: every kick is taken at once.

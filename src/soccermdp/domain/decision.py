@@ -10,6 +10,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from soccermdp.domain import kernels, mdp, solver
 from soccermdp.domain.config import VALUE_TOLERANCE
 from soccermdp.domain.fastnew import maker
@@ -25,7 +27,7 @@ from soccermdp.domain.kicking import (
 from soccermdp.domain.mdp import BallControlValue
 from soccermdp.domain.positioning import PositioningChoice, position_in_team, reach
 from soccermdp.domain.roles import Roles, assign_roles
-from soccermdp.domain.situation import Situation
+from soccermdp.domain.situation import RobotState, Situation
 
 if TYPE_CHECKING:
     from soccermdp.domain.frame import Point
@@ -74,7 +76,10 @@ def decide(
         value, kicks, d_own, d_opp = _solve_and_kick(situation, grid, start)
     else:
         value = mdp.solve(grid, own_xy, opp_xy, params.gamma, start)
-        kicks = evaluate_kicks(f, params, value, situation.ball, own_xy, opp_xy)
+        own_b = opp_b = None
+        if params.block_goalie_only:
+            own_b, opp_b = goalie_xy(situation.own), goalie_xy(situation.opp)
+        kicks = evaluate_kicks(f, params, value, situation.ball, own_xy, opp_xy, own_b, opp_b)
         z = kicks.ball
         d_own, d_opp = kernels.nearest(own_xy, z.x, z.y), kernels.nearest(opp_xy, z.x, z.y)
     ball = kicks.ball  # clamped onto the field
@@ -98,6 +103,12 @@ def decide(
                 f, value, kicks, own_xy, row[r.id], rho, weight, opp_xy, params.support_when_flat
             )
     return _decision(situation, roles, value, kicks, positioning, float(p_now))
+
+
+def goalie_xy(team: tuple[RobotState, ...]) -> np.ndarray:
+    """The (x, y) of the team's goalie on the field, as a (0 or 1) x 2 array."""
+    rows = [(r.pose.x, r.pose.y) for r in team if r.goalie and not r.penalised]
+    return np.array(rows, dtype=np.float64).reshape(len(rows), 2)
 
 
 def _solve_and_kick(

@@ -196,13 +196,16 @@ def evaluate_kicks(
     ball: Point,
     own_xy: np.ndarray,
     opp_xy: np.ndarray,
+    own_blockers: np.ndarray | None = None,
+    opp_blockers: np.ndarray | None = None,
 ) -> KickEvaluation:
     """Q of every kick from ``ball`` with every robot where it is now.
 
     With a kick scatter in ``params``, ``q_us``/``q_them`` are each kick's expected Q
     over the scatter (3 x 3 Gauss-Hermite points); with a block radius, a kick whose path
     passes a robot of the other team is worth the value where it stops (docs/model.md).
-    Targets and outcomes stay the ideal, unblocked ones.
+    Targets and outcomes stay the ideal, unblocked ones.  ``own_blockers``/``opp_blockers``:
+    the robots that can block (default: every robot on the field of that team).
     """
     z = clamp_ball(field, ball)
     angles, dists = kick_set_of(params)
@@ -212,6 +215,8 @@ def evaluate_kicks(
     x0, y0 = g.x0, g.y0
     block, reach = params.block_radius, params.block_reach
     speed, decel = params.intercept_speed, params.ball_deceleration
+    ob = own_xy if own_blockers is None else own_blockers
+    tb = opp_xy if opp_blockers is None else opp_blockers
 
     def values(d: np.ndarray, a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         t, qu, qt, o = kernels.kick_values(
@@ -219,10 +224,10 @@ def evaluate_kicks(
         )
         if params.blocking:  # our kick stopped by an opponent: they play it (layer 1)
             kernels.block_kicks(
-                z.x, z.y, t, qu, opp_xy, block, hl, hw, v1, x0, y0, g.dx, g.dy, reach, speed, decel
+                z.x, z.y, t, qu, tb, block, hl, hw, v1, x0, y0, g.dx, g.dy, reach, speed, decel
             )
             kernels.block_kicks(
-                z.x, z.y, t, qt, own_xy, block, hl, hw, v0, x0, y0, g.dx, g.dy, reach, speed, decel
+                z.x, z.y, t, qt, ob, block, hl, hw, v0, x0, y0, g.dx, g.dy, reach, speed, decel
             )
         return t, qu, qt, o
 

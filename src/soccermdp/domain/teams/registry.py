@@ -168,6 +168,18 @@ _TEAMS: tuple[TeamSpec, ...] = (
         ),
     ),
     TeamSpec(
+        "mdp-shooter",
+        "mdp-keeper whose shots must beat the goalkeeper: the other team's goalie alone intercepts,"
+        " as in mdp-intercept (body + ball radius, walking speed while the ball rolls)",
+        mdp_variant(
+            MdpVariant(goalie="bisector"),
+            {
+                "align_time": ALIGN_TIME, "support_when_flat": True, "block_radius": INTERCEPT_RADIUS,
+                "intercept_speed": INTERCEPT_SPEED, "block_goalie_only": True,
+            },
+        ),
+    ),
+    TeamSpec(
         "mdp-learned",
         "mdp-aligned deciding with the learned ball-control model shipped in the package (possession"
         " from reach times, kick outcomes with interception; docs/learning.md)",
