@@ -75,6 +75,12 @@ TWO_ROBOTS = parse_scenario({
 })  # fmt: skip
 
 
+@pytest.fixture(autouse=True)
+def _robot_path(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The launched robot processes import the test brains; restored after each test."""
+    monkeypatch.setenv("PYTHONPATH", ROBOT_PATH)
+
+
 def two_robot_match(
     home_brain: str, away_brain: str, duration: float, timing: Timing
 ) -> tuple[Frames, ProcessPool]:
@@ -84,7 +90,6 @@ def two_robot_match(
     keys = tuple(r.key for r in start.robots)
     teams = {Side.HOME: f"tests.infra.brains:{home_brain}", Side.AWAY: f"tests.infra.brains:{away_brain}"}
     config = MatchConfig(spec, noise_profile("perfect"), duration, 0)
-    os.environ["PYTHONPATH"] = ROBOT_PATH  # the launched robot processes import the test brains
     pool = remote_team_pool(keys, teams, config, timing)
     frames = Frames()
     run_match(config, start, pool, [frames], streams=match_streams(0, keys))
@@ -156,7 +161,6 @@ def test_sigkilled_robot_process_rejoins_and_the_match_goes_on() -> None:
     # home thinks 200 ms per thought: the lock-step match takes ~13 s of wall time, long enough
     # for a restarted process to start and join while the game goes on
     teams = {Side.HOME: "tests.infra.brains:slow_walker", Side.AWAY: "tests.infra.brains:slow_walker"}
-    os.environ["PYTHONPATH"] = ROBOT_PATH
     config = MatchConfig(spec, noise_profile("perfect"), 20.0, 0)
     pool = remote_team_pool(keys, teams, config, Timing(timeout=0.5))
     away = RobotKey(Side.AWAY, 2)
@@ -196,7 +200,6 @@ def test_realtime_match_runs_on_the_wall_clock_and_slow_robots_are_late() -> Non
     start = scenario_state(spec, TWO_ROBOTS, 3.0)
     keys = tuple(r.key for r in start.robots)
     teams = {Side.HOME: "tests.infra.brains:walker", Side.AWAY: "tests.infra.brains:slow_walker"}
-    os.environ["PYTHONPATH"] = ROBOT_PATH
     config = MatchConfig(spec, noise_profile("perfect"), 3.0, 0)
     pool = remote_team_pool(keys, teams, config, Timing(), realtime=True)
     frames = Frames()
@@ -308,7 +311,6 @@ def play_both_ways(
     sinks: list[MatchSink] = [rec, LogWriter(path)]
     pool: BrainPool
     if processes:
-        os.environ["PYTHONPATH"] = ROBOT_PATH
         remote = remote_team_pool(keys, teams, config, Timing(timeout=120.0, cpu_factor=0.0))
         sinks.append(remote.news)
         pool = remote
