@@ -14,8 +14,9 @@ from soccermdp.domain.config import DecisionParams, FieldSpec
 from soccermdp.domain.decision import decide
 from soccermdp.domain.frame import Point
 from soccermdp.domain.grid import grid_for
-from soccermdp.domain.kicking import KickEvaluation, Outcome, clamp_ball, evaluate_kicks
+from soccermdp.domain.kicking import KickEvaluation, clamp_ball, evaluate_kicks
 from soccermdp.domain.mdp import BallControlValue
+from soccermdp.domain.outcome import Outcome
 from tests import strategies as strat
 from tests.domain import reference as ref
 

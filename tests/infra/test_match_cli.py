@@ -112,7 +112,7 @@ def write(tmp_path: Path, obj: object) -> str:
         (["--home", "nosuchteam"], "nosuchteam"),
         (["--noise", "foggy"], "foggy"),
         (["--duration", "-5"], "--duration"),
-        (["--duration", "1e9"], "duration"),
+        (["--duration", "1e9"], "--duration"),  # the one check, keyed by the option
         (["--duration", "nan"], "--duration"),
         (["--field", "mars"], "mars"),
         (["--robots", "0"], "--robots"),

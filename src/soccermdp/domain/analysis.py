@@ -37,8 +37,7 @@ from dataclasses import dataclass, field
 
 from soccermdp.domain.config import FieldSpec
 from soccermdp.domain.sim.state import attacks_positive_x
-from soccermdp.domain.sim.types import GamePhase, RobotKey, Side
-from soccermdp.domain.teams.base import GOALIE_NUMBER
+from soccermdp.domain.sim.types import GOALIE_NUMBER, GamePhase, RobotKey, Side
 
 #: A rebound: a goal this many s after the scorers' shot was saved.
 REBOUND_WINDOW = 5.0

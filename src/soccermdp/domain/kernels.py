@@ -17,6 +17,8 @@ import math
 import numpy as np
 from numba import njit
 
+from soccermdp.domain.outcome import Outcome
+
 # numba's own typing of these kernels is the contract; mypy sees plain functions.
 
 _SNAP = 1e-9  # a point this close (in cells) to a centre uses that centre exactly
@@ -139,7 +141,7 @@ def kick_values(
     """Targets, Q of our kick, Q of the opponents' kick, and the outcome code.
 
     Kick ``k = a * len(dists) + s`` has angle ``thetas[a]`` and distance
-    ``dists[s]``.  Outcome: 1 goal for, -1 goal against, 2 out, 0 in the field.
+    ``dists[s]``; the outcome is an :class:`~soccermdp.domain.outcome.Outcome` code.
     """
     na, ns = thetas.shape[0], dists.shape[0]
     n = na * ns
@@ -163,14 +165,14 @@ def kick_values(
                 if abs(by + t * ddy) <= half_goal:
                     q_us[k] = 1.0
                     q_them[k] = 1.0
-                    kind[k] = 1
+                    kind[k] = Outcome.GOAL_FOR
                     continue
             if tx <= -half_length:
                 t = (-half_length - bx) / ddx if ddx != 0.0 else 0.0
                 if abs(by + t * ddy) <= half_goal:
                     q_us[k] = -1.0
                     q_them[k] = -1.0
-                    kind[k] = -1
+                    kind[k] = Outcome.GOAL_AGAINST
                     continue
             if abs(tx) > half_length or abs(ty) > half_width:
                 t = 1.0
@@ -186,13 +188,13 @@ def kick_values(
                 qy = min(max(by + t * ddy, -half_width), half_width)
                 q_us[k] = interp(v1, x0, y0, dx, dy, qx, qy)
                 q_them[k] = interp(v0, x0, y0, dx, dy, qx, qy)
-                kind[k] = 2
+                kind[k] = Outcome.OUT
                 continue
             po, pq = split(nearest(own, tx, ty), nearest(opp, tx, ty))
             ev = po * interp(v0, x0, y0, dx, dy, tx, ty) + pq * interp(v1, x0, y0, dx, dy, tx, ty)
             q_us[k] = ev
             q_them[k] = ev
-            kind[k] = 0
+            kind[k] = Outcome.FIELD
     return tgt, q_us, q_them, kind
 
 
@@ -395,8 +397,8 @@ def position_robot(
     targets[1, 0] = kick_targets[worst, 0]
     targets[1, 1] = kick_targets[worst, 1]
     fixed = np.empty(2, np.bool_)
-    fixed[0] = outcomes[best] != 0
-    fixed[1] = outcomes[worst] != 0
+    fixed[0] = outcomes[best] != Outcome.FIELD
+    fixed[1] = outcomes[worst] != Outcome.FIELD
     fixed_q = np.empty(2)
     fixed_q[0] = q_us[best]
     fixed_q[1] = q_them[worst]

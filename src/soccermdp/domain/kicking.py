@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from enum import IntEnum
 from functools import lru_cache
 
 import numpy as np
@@ -20,16 +19,7 @@ from soccermdp.domain.config import DecisionParams, FieldSpec
 from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point
 from soccermdp.domain.mdp import BallControlValue
-
-
-class Outcome(IntEnum):
-    """Where the ideal kick ends."""
-
-    FIELD = 0
-    GOAL_FOR = 1
-    GOAL_AGAINST = -1
-    OUT = 2
-
+from soccermdp.domain.outcome import Outcome as Outcome  # re-exported: positioning reads it here
 
 _OUTCOMES = {o.value: o for o in Outcome}  # a dict lookup: Outcome(v) is ten times slower
 

@@ -17,7 +17,8 @@ import numpy as np
 from soccermdp.domain.config import PRESETS, DecisionParams, FieldSpec, preset
 from soccermdp.domain.decision import Decision
 from soccermdp.domain.frame import Point, Pose
-from soccermdp.domain.kicking import _OUTCOMES, Kick, KickEvaluation, Outcome
+from soccermdp.domain.kicking import _OUTCOMES, Kick, KickEvaluation
+from soccermdp.domain.outcome import Outcome
 from soccermdp.domain.situation import RobotState, Situation
 from soccermdp.errors import InputError
 
@@ -160,7 +161,7 @@ def parse_situation(obj: Any) -> Situation:
     if angles > MAX_ANGLES:
         raise InputError("angles", f"{float(angles):.3g} directions; at most {MAX_ANGLES}")
     min_reach = _number("min_reach", o["min_reach"]) if "min_reach" in o else defaults.min_reach
-    params = DecisionParams(cell, gamma, kicks, angles, min_reach)
+    params = DecisionParams(cell=cell, gamma=gamma, kicks=kicks, angles=angles, min_reach=min_reach)
     bx, by = _numbers("ball", o["ball"], 2, "[x, y]")
     return Situation(field, params, Point(bx, by), _team("own", o["own"]), _team("opp", o["opp"]), speed)
 

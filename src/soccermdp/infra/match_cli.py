@@ -14,6 +14,7 @@ import json
 import math
 import sys
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
@@ -25,6 +26,7 @@ from soccermdp.domain.sim.match import (
     MatchConfig,
     MatchResult,
     MatchSink,
+    MatchStreams,
     check_placement,
     match_start,
     match_streams,
@@ -32,7 +34,8 @@ from soccermdp.domain.sim.match import (
 )
 from soccermdp.domain.sim.noise import PROFILES, noise_profile
 from soccermdp.domain.sim.scenario import parse_scenario, scenario_state
-from soccermdp.domain.sim.spec import MAX_ROBOTS, SimSpec, sim_spec
+from soccermdp.domain.sim.spec import check_duration, check_robots, sim_spec
+from soccermdp.domain.sim.state import SimState
 from soccermdp.domain.sim.types import Brain, RobotKey, Side
 from soccermdp.errors import InputError
 
@@ -91,19 +94,52 @@ def _read_scenario(path: str) -> Any:
         raise InputError("--scenario", f"{path}: JSON nested too deeply") from None
 
 
+def match_config(
+    field: str, noise: str, duration: float, seed: int, robots: int | None = None, placement: float = 0.0
+) -> tuple[Preset, MatchConfig]:
+    """The field preset and the match configuration of ``soccermdp match``'s options, checked once
+    for every caller (the CLI, the tournament): an :class:`InputError` names the option."""
+    p = preset(field, "--field")
+    profile = noise_profile(noise, "--noise")
+    d = check_duration(float(duration), "--duration")
+    n = None if robots is None else check_robots(robots, "--robots")
+    if seed < 0:
+        raise InputError("--seed", f"must be >= 0, got {seed}")
+    sd = check_placement(placement, "--placement")
+    return p, MatchConfig(sim_spec(p, n), profile, d, seed, preset_name=p.name, placement=sd)
+
+
+@dataclass(frozen=True, slots=True)
+class MatchSetup:
+    """A match ready to run: its world and configuration, its start, its seed streams."""
+
+    preset: Preset
+    config: MatchConfig
+    start: SimState
+    streams: MatchStreams
+
+    @property
+    def keys(self) -> tuple[RobotKey, ...]:
+        return tuple(r.key for r in self.start.robots)
+
+    def local_brains(self, home: TeamFactory, away: TeamFactory) -> LocalBrains:
+        """One in-process brain per robot, each from its own seed stream."""
+        brains: dict[RobotKey, Brain] = {}
+        for k in self.keys:
+            team = home if k.side is Side.HOME else away
+            brains[k] = team.make(k.number, self.preset, self.streams.brains[k])
+        return LocalBrains(brains)
+
+
+def match_setup(p: Preset, config: MatchConfig, start: SimState | None = None) -> MatchSetup:
+    """The match of ``config`` from ``start`` (default: the standard start, :func:`match_start`)."""
+    start = match_start(config) if start is None else start
+    return MatchSetup(p, config, start, match_streams(config.seed, tuple(r.key for r in start.robots)))
+
+
 def play(args: argparse.Namespace, resolve: Resolver | None = None) -> MatchResult:
     """Set up and play the match ``args`` describe (raises :class:`InputError` on bad input)."""
     resolve = resolve if resolve is not None else registry_resolve
-    p = preset(args.field, "--field")
-    noise = noise_profile(args.noise, "--noise")
-    duration = float(args.duration)
-    if not math.isfinite(duration) or duration <= 0.0:
-        raise InputError("--duration", f"must be a positive number of seconds, got {args.duration!r}")
-    if args.robots is not None and not 1 <= args.robots <= MAX_ROBOTS:
-        raise InputError("--robots", f"must be between 1 and {MAX_ROBOTS}, got {args.robots}")
-    if args.seed < 0:
-        raise InputError("--seed", f"must be >= 0, got {args.seed}")
-    placement = check_placement(args.placement, "--placement")
     scenario = None
     if args.scenario is not None:
         try:
@@ -116,22 +152,22 @@ def play(args: argparse.Namespace, resolve: Resolver | None = None) -> MatchResu
     if n is None and scenario is not None:
         sizes = [len(t) for t in (scenario.home, scenario.away) if t is not None]
         n = max(sizes) if sizes else None
-    spec: SimSpec = sim_spec(p, n)
+    p, config = match_config(args.field, args.noise, args.duration, args.seed, n, args.placement)
     home, away = resolve(args.home), resolve(args.away)
-    config = MatchConfig(spec, noise, duration, args.seed, preset_name=p.name, placement=placement)
+    start = None
     if scenario is not None:
-        if placement > 0.0:
+        if config.placement > 0.0:
             raise InputError("--placement", "places robots for the standard start; a --scenario fixes them")
         try:
-            start = scenario_state(spec, scenario, duration)
+            start = scenario_state(config.spec, scenario, config.duration)
         except InputError as exc:
             raise InputError(f"--scenario {args.scenario}: {exc.key}", exc.problem) from None
         if start.game.clock >= start.game.half_duration:
             raise InputError(
                 f"--scenario {args.scenario}: clock", "must be less than the half's playing time"
             )
-    else:
-        start = match_start(config)
+    setup = match_setup(p, config, start)
+    duration = config.duration
     sinks: list[MatchSink] = []
     if args.log is not None:
         from soccermdp.infra.matchlog import LogWriter
@@ -140,8 +176,7 @@ def play(args: argparse.Namespace, resolve: Resolver | None = None) -> MatchResu
             sinks.append(LogWriter(args.log))
         except OSError as exc:
             raise InputError("--log", f"{args.log}: cannot write ({exc.strerror or exc})") from None
-    keys = tuple(r.key for r in start.robots)
-    streams = match_streams(args.seed, keys)
+    keys = setup.keys
     remote = getattr(args, "processes", False) or getattr(args, "remote_robots", False)
     realtime = getattr(args, "realtime", False)
     if realtime and not remote:
@@ -154,11 +189,7 @@ def play(args: argparse.Namespace, resolve: Resolver | None = None) -> MatchResu
         sinks.append(remote_pool.news)  # game messages to the robots, the log's lines to observers
         pool = remote_pool
     else:
-        brains: dict[RobotKey, Brain] = {}
-        for k in keys:
-            team = home if k.side is Side.HOME else away
-            brains[k] = team.make(k.number, p, streams.brains[k])
-        pool = LocalBrains(brains)
+        pool = setup.local_brains(home, away)
     closers: list[Callable[[], None]] = []
     try:
         if sys.stderr.isatty() and not getattr(args, "view", False):
@@ -176,7 +207,7 @@ def play(args: argparse.Namespace, resolve: Resolver | None = None) -> MatchResu
             closers.append(viewer.close)
             print(f"soccermdp match: viewer at {viewer.url}", file=sys.stderr, flush=True)
             sinks.append(viewer.sink)  # last: its frame() blocks to keep the page's pace
-        return run_match(config, start, pool, sinks, (home.name, away.name), streams)
+        return run_match(config, setup.start, pool, sinks, (home.name, away.name), setup.streams)
     finally:
         for close in closers:
             close()

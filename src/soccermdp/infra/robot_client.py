@@ -29,7 +29,14 @@ import numpy as np
 from soccermdp.domain.config import Preset, preset
 from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.sim.guard import safe_think
-from soccermdp.domain.sim.types import Brain, GamePhase, Perception, SeenRobot, Side
+from soccermdp.domain.sim.types import (
+    GOALIE_NUMBER,
+    Brain,
+    GamePhase,
+    Perception,
+    SeenRobot,
+    Side,
+)
 from soccermdp.infra import protocol
 from soccermdp.infra.protocol import ProtocolError
 
@@ -206,12 +213,15 @@ def _warm_up(factory: BrainFactory, number: int) -> None:
     hx = p.field.half_length
     others = [n for n in (1, 2, 3, 4) if n != number][:2]
     mates = tuple(
-        SeenRobot(n, Pose(-hx + 0.3 + 0.8 * k, 0.8 * k - 0.4, 0.0), goalie=n == 1)
+        SeenRobot(n, Pose(-hx + 0.3 + 0.8 * k, 0.8 * k - 0.4, 0.0), goalie=n == GOALIE_NUMBER)
         for k, n in enumerate(others)
     )
-    opps = tuple(SeenRobot(n, Pose(hx - 0.8 * n, 0.6 - 0.3 * n, 3.1), goalie=n == 1) for n in (1, 2, 3))
+    opps = tuple(
+        SeenRobot(n, Pose(hx - 0.8 * n, 0.6 - 0.3 * n, 3.1), goalie=n == GOALIE_NUMBER) for n in (1, 2, 3)
+    )
     me = SeenRobot(
-        number, Pose(-hx + 0.3, 0.0, 0.0) if number == 1 else Pose(-1.0, 0.2, 0.0), goalie=number == 1
+        number, Pose(-hx + 0.3, 0.0, 0.0) if number == GOALIE_NUMBER else Pose(-1.0, 0.2, 0.0),
+        goalie=number == GOALIE_NUMBER,
     )
     with contextlib.suppress(Exception):
         brain = factory(number, p, np.random.default_rng(0))

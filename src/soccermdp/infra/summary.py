@@ -12,7 +12,8 @@ from __future__ import annotations
 import math
 
 from soccermdp.domain.decision import Decision
-from soccermdp.domain.kicking import Kick, Outcome
+from soccermdp.domain.kicking import Kick
+from soccermdp.domain.outcome import Outcome
 
 _OUTCOME = {
     Outcome.FIELD: "stays in the field",

@@ -97,3 +97,15 @@ def test_bad_scenarios_name_the_key(spec: SimSpec, obj: dict[str, object], key: 
     with pytest.raises(InputError) as err:
         scenario_state(spec, parse_scenario(obj), 600.0)
     assert err.value.key == key
+
+
+def test_the_referee_reads_the_kick_outcome_codes() -> None:
+    """One set of codes: the referee's zones are the kicking decision's outcomes (world frame)."""
+    from soccermdp.domain.kicking import Outcome as KickingOutcome
+    from soccermdp.domain.outcome import Outcome
+
+    assert KickingOutcome is Outcome
+    assert (rules.IN_PLAY, rules.GOAL_POSITIVE, rules.GOAL_NEGATIVE, rules.OUT) == (
+        Outcome.FIELD, Outcome.GOAL_FOR, Outcome.GOAL_AGAINST, Outcome.OUT
+    )
+    assert list(Outcome) == [Outcome.FIELD, Outcome.GOAL_FOR, Outcome.GOAL_AGAINST, Outcome.OUT]

@@ -38,6 +38,7 @@ from soccermdp.domain.learning import features as ft
 from soccermdp.domain.learning.model import LearnedModel, sigmoid
 from soccermdp.domain.learning.samples import KickOutcome
 from soccermdp.domain.mdp import BallControlValue
+from soccermdp.domain.outcome import Outcome
 from soccermdp.domain.positioning import _LATTICE, SEGMENT_SAMPLES, TIE, PositioningChoice, reach
 from soccermdp.domain.roles import assign_roles
 from soccermdp.domain.situation import RobotState, Situation
@@ -265,7 +266,7 @@ def position(
         ((xmax, kicks.q_us[kicks.best], weight), (xmin, kicks.q_them[kicks.worst], 1.0 - weight))
     ):
         code = kicks.outcomes[kicks.best if k == 0 else kicks.worst]
-        if code != 0:
+        if code != Outcome.FIELD:
             total += w * float(fixed_q)
             continue
         lg = ft.moved_logits(

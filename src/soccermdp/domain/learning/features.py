@@ -34,6 +34,7 @@ from numba import njit
 
 from soccermdp.domain.config import FieldSpec
 from soccermdp.domain.kernels import interp
+from soccermdp.domain.outcome import Outcome
 
 #: Log-ratio features are clipped to +-this (p = sigmoid(30) = 1 - 1e-13 at the paper's d = 0).
 LOG_CAP = 30.0
@@ -328,32 +329,32 @@ class KickGeometry:
     goal: np.ndarray  # (n,) bool
     own_goal: np.ndarray  # (n,) bool
     out: np.ndarray  # (n,) bool
-    kind: np.ndarray  # (n,) int64: 0 field, 1 goal, -1 own goal, 2 out (kernels.kick_values' codes)
+    kind: np.ndarray  # (n,) int64: the Outcome codes (as kernels.kick_values gives them)
 
 
 @njit(cache=True, inline="always")
 def _geometry1(
     bx: float, by: float, angle: float, dist: float, hl: float, hw: float, hg: float
 ) -> tuple[float, float, float, float, int]:
-    """(target x, y, end x, y, kind) of one ideal kick; kind 0 field, 1 goal, -1 own goal, 2 out."""
+    """(target x, y, end x, y, kind) of one ideal kick; kind an :class:`Outcome` code."""
     ux = math.cos(angle) * dist
     uy = math.sin(angle) * dist
     tx = bx + ux
     ty = by + uy
-    kind = 0
+    kind = Outcome.FIELD
     t = 1.0
     if tx >= hl:
         th = (hl - bx) / ux if ux != 0.0 else 0.0
         if abs(by + th * uy) <= hg:
-            kind = 1
+            kind = Outcome.GOAL_FOR
             t = th
-    if kind == 0 and tx <= -hl:
+    if kind == Outcome.FIELD and tx <= -hl:
         tl = (-hl - bx) / ux if ux != 0.0 else 0.0
         if abs(by + tl * uy) <= hg:
-            kind = -1
+            kind = Outcome.GOAL_AGAINST
             t = tl
-    if kind == 0 and (abs(tx) > hl or abs(ty) > hw):
-        kind = 2
+    if kind == Outcome.FIELD and (abs(tx) > hl or abs(ty) > hw):
+        kind = Outcome.OUT
         # (a ball already off the field, moving along the line: t = 0, the end is the ball)
         if tx > hl:
             t = min(t, (hl - bx) / ux if ux != 0.0 else 0.0)
@@ -394,7 +395,9 @@ def kick_geometry(
         np.ascontiguousarray(distance, dtype=np.float64), field.half_length, field.half_width,
         0.5 * field.goal_width,
     )
-    return KickGeometry(target, end, kind == 1, kind == -1, kind == 2, kind)
+    return KickGeometry(
+        target, end, kind == Outcome.GOAL_FOR, kind == Outcome.GOAL_AGAINST, kind == Outcome.OUT, kind
+    )
 
 
 def travel_time(s: np.ndarray, distance: np.ndarray, body: BodyModel) -> np.ndarray:
@@ -585,10 +588,10 @@ def kick_table_kernel(
             gs = _slack1(opp, opp_g, bx, by, ex, ey, dist, block, speed, decel)
             os_ = _slack1(opp, not_pg, bx, by, ex, ey, dist, block, speed, decel)
             ts = _slack1(own, mates, bx, by, ex, ey, dist, block, speed, decel)
-            goal = 1.0 if c == 1 else 0.0
+            goal = 1.0 if c == Outcome.GOAL_FOR else 0.0
             x[0] = goal
-            x[1] = 1.0 if c == -1 else 0.0
-            x[2] = 1.0 if c == 2 else 0.0
+            x[1] = 1.0 if c == Outcome.GOAL_AGAINST else 0.0
+            x[2] = 1.0 if c == Outcome.OUT else 0.0
             x[3] = min(max(lp, -LOG_CAP), LOG_CAP)
             x[4] = gs
             x[5] = os_

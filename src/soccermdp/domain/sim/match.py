@@ -34,7 +34,7 @@ from soccermdp.domain.sim.guard import Fault, safe_think
 from soccermdp.domain.sim.noise import NoiseProfile
 from soccermdp.domain.sim.perception import BallMemory, Perceiver
 from soccermdp.domain.sim.scenario import initial_state, placed
-from soccermdp.domain.sim.spec import MAX_DURATION, SimSpec
+from soccermdp.domain.sim.spec import SimSpec, check_duration
 from soccermdp.domain.sim.state import Event, SimState
 from soccermdp.domain.sim.types import Annotation, Brain, GamePhase, Perception, RobotCommand, RobotKey, Side
 from soccermdp.errors import InputError
@@ -70,10 +70,7 @@ class MatchConfig:
     placement: float = 0.0
 
     def __post_init__(self) -> None:
-        if not math.isfinite(self.duration) or not 0.0 < self.duration <= MAX_DURATION:
-            raise InputError(
-                "duration", f"must be a number of seconds in (0, {MAX_DURATION:g}], got {self.duration!r}"
-            )
+        check_duration(self.duration)
         if not isinstance(self.seed, int) or self.seed < 0:
             raise InputError("seed", f"must be an integer >= 0, got {self.seed!r}")
         check_placement(self.placement)

@@ -15,15 +15,18 @@ import math
 from collections.abc import Sequence
 
 from soccermdp.domain.frame import Pose
+from soccermdp.domain.outcome import Outcome
 from soccermdp.domain.sim.spec import SimSpec
+from soccermdp.domain.sim.tick_kernel import legal_kickoff_at
 
-IN_PLAY = 0
-GOAL_POSITIVE = 1  # the ball is in the goal at x = +L/2
-GOAL_NEGATIVE = -1  # the ball is in the goal at x = -L/2
-OUT = 2
+#: :func:`ball_zone`'s answers by the names the engine reads them (world frame).
+IN_PLAY = Outcome.IN_PLAY
+GOAL_POSITIVE = Outcome.GOAL_POSITIVE  # the ball is in the goal at x = +L/2
+GOAL_NEGATIVE = Outcome.GOAL_NEGATIVE  # the ball is in the goal at x = -L/2
+OUT = Outcome.OUT
 
 
-def ball_zone(spec: SimSpec, x: float, y: float) -> int:
+def ball_zone(spec: SimSpec, x: float, y: float) -> Outcome:
     """Where the ball is: in play, in one of the goals, or out (the whole ball over a line)."""
     f, r = spec.field, spec.ball.radius
     hl = f.half_length + r
@@ -82,11 +85,15 @@ def legal_kickoff_pose(spec: SimSpec, pose: Pose, kicking: bool) -> bool:
 
 
 def legal_kickoff_xy(spec: SimSpec, x: float, y: float, kicking: bool) -> bool:
-    """:func:`legal_kickoff_pose` of a robot at (x, y), own frame (the heading does not matter)."""
+    """:func:`legal_kickoff_pose` of a robot at (x, y), own frame (the heading does not matter).
+
+    The rule is :func:`~soccermdp.domain.sim.tick_kernel.legal_kickoff_at`, the test READY's
+    compiled end condition applies every tick, so the two can never disagree.
+    """
     f = spec.field
-    if x > 0.0 or x < -f.half_length or abs(y) > f.half_width:
-        return False
-    return kicking or math.hypot(x, y) >= spec.referee.centre_circle_radius
+    return bool(
+        legal_kickoff_at(x, y, kicking, f.half_length, f.half_width, spec.referee.centre_circle_radius)
+    )
 
 
 def out_placement(spec: SimSpec, x: float, y: float, offender_sign: float) -> tuple[float, float]:

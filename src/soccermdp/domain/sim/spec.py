@@ -22,6 +22,20 @@ MAX_DURATION = 86_400.0
 MAX_ROBOTS = 11
 
 
+def check_duration(duration: float, key: str = "duration") -> float:
+    """``duration`` (playing time, s) if a match may last that long, else an InputError on ``key``."""
+    if not math.isfinite(duration) or not 0.0 < duration <= MAX_DURATION:
+        raise InputError(key, f"must be a number of seconds in (0, {MAX_DURATION:g}], got {duration!r}")
+    return float(duration)
+
+
+def check_robots(robots: int, key: str = "robots") -> int:
+    """``robots`` (a team's size) if a team may field that many, else an InputError on ``key``."""
+    if not 1 <= robots <= MAX_ROBOTS:
+        raise InputError(key, f"must be between 1 and {MAX_ROBOTS}, got {robots}")
+    return robots
+
+
 def _positive(key: str, v: float) -> None:
     if not math.isfinite(v) or v <= 0.0:
         raise InputError(key, f"must be a finite number > 0, got {v!r}")
@@ -97,8 +111,7 @@ class SimSpec:
     kick_reach_margin: float = 0.05
 
     def __post_init__(self) -> None:
-        if not 1 <= self.robots_per_team <= MAX_ROBOTS:
-            raise InputError("robots", f"must be between 1 and {MAX_ROBOTS}, got {self.robots_per_team}")
+        check_robots(self.robots_per_team)
         if self.physics_hz < 100 or self.physics_hz > 10_000:
             raise InputError("physics_hz", f"must be between 100 and 10000, got {self.physics_hz}")
         _positive("border", self.border)

@@ -248,6 +248,16 @@ def seen_poses(
 
 
 @njit(cache=True)
+def legal_kickoff_at(x: float, y: float, kicking: bool, hl: float, hw: float, ccr: float) -> bool:
+    """The SPL kick-off rule at (x, y), own frame: in the own half, on the field, and outside
+    the centre circle (radius ``ccr``) unless the team kicks off.  The one test the referee
+    (:func:`soccermdp.domain.sim.referee.legal_kickoff_xy`) and :func:`ready_status` apply."""
+    if x > 0.0 or x < -hl or abs(y) > hw:
+        return False
+    return kicking or py_hypot(x, y) >= ccr
+
+
+@njit(cache=True)
 def ready_status(
     rob: np.ndarray, bodies: np.ndarray, place: np.ndarray, own: np.ndarray, k: np.ndarray
 ) -> tuple[bool, bool]:
@@ -262,7 +272,7 @@ def ready_status(
 
     Arrived: within the tolerance of the kick-off position.  Standing legally:
     still (``|vx| + |vy|`` and ``|omega|`` at most the limits), inside the
-    field, and in a legal kick-off pose (``referee.legal_kickoff_xy``).
+    field, and in a legal kick-off pose (:func:`legal_kickoff_at`).
     """
     tol, still_v, still_w, in_x, in_y, hl, hw, ccr = k[0], k[1], k[2], k[3], k[4], k[5], k[6], k[7]
     arrived = True
@@ -274,8 +284,6 @@ def ready_status(
         moving = abs(rob[i, VX]) + abs(rob[i, VY]) > still_v or abs(rob[i, W]) > still_w
         inside = abs(x) <= in_x and abs(y) <= in_y
         ox, oy = (x, y) if own[i, 0] > 0.0 else (-x, -y)  # own frame
-        off_half = ox > 0.0 or ox < -hl or abs(oy) > hw
-        in_circle = own[i, 1] == 0.0 and not py_hypot(ox, oy) >= ccr
-        if moving or not inside or off_half or in_circle:
+        if moving or not inside or not legal_kickoff_at(ox, oy, own[i, 1] != 0.0, hl, hw, ccr):
             legal = False
     return arrived, legal

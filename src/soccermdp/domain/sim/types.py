@@ -50,9 +50,13 @@ class GamePhase(Enum):
     FINISHED = "finished"
 
 
+#: Robot number of the goalie (the SPL convention): a robot of this number, or flagged goalie.
+GOALIE_NUMBER = 1
+
+
 @dataclass(frozen=True, slots=True)
 class RobotKey:
-    """Which robot: its team and its number (1 is the goalie by convention)."""
+    """Which robot: its team and its number (:data:`GOALIE_NUMBER` is the goalie by convention)."""
 
     side: Side
     number: int
@@ -325,3 +329,4 @@ class Brain(Protocol):
     """
 
     def think(self, perception: Perception) -> tuple[RobotCommand, Annotation]: ...
+

@@ -30,7 +30,7 @@ from functools import lru_cache
 
 from soccermdp.domain.config import FieldSpec
 from soccermdp.domain.frame import Pose
-from soccermdp.domain.sim.types import STAND, BodySpec, GamePhase, Perception, RobotCommand
+from soccermdp.domain.sim.types import GOALIE_NUMBER, STAND, BodySpec, GamePhase, Perception, RobotCommand
 from soccermdp.domain.skills.areas import centre_circle_radius
 from soccermdp.domain.skills.goalie import guard_point
 from soccermdp.domain.skills.goto import go_to
@@ -50,7 +50,7 @@ KICKOFF_DISTANCE = 0.3
 @lru_cache(maxsize=256)  # asked by every robot ten times a second outside PLAYING
 def kickoff_pose(number: int, field: FieldSpec, our_kickoff: bool) -> Pose:
     """The legal kick-off pose of robot ``number`` (own half, facing +x)."""
-    if number == 1:
+    if number == GOALIE_NUMBER:
         return guard_point(field, None)
     if number == 2:
         x = -KICKOFF_DISTANCE if our_kickoff else -(centre_circle_radius(field) + 0.2)
@@ -64,7 +64,7 @@ def set_play(perception: Perception, body: BodySpec, field: FieldSpec) -> RobotC
     PLAYING during their kick-off: wait outside the centre circle); None when free to play."""
     phase = perception.phase
     if phase is GamePhase.PLAYING:
-        if perception.their_kickoff and perception.me.number != 1:
+        if perception.their_kickoff and perception.me.number != GOALIE_NUMBER:
             return go_to(perception, body, kickoff_pose(perception.me.number, field, False))
         return None
     if phase is GamePhase.READY:

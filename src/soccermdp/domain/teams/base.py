@@ -17,6 +17,7 @@ import numpy as np
 from soccermdp.domain.config import Preset
 from soccermdp.domain.frame import Point
 from soccermdp.domain.sim.types import (
+    GOALIE_NUMBER,
     STAND,
     Annotation,
     BodySpec,
@@ -27,8 +28,6 @@ from soccermdp.domain.sim.types import (
 )
 from soccermdp.domain.skills.formation import kickoff_pose, set_play
 
-#: Robot number of the goalie (the SPL convention).
-GOALIE_NUMBER = 1
 CENTRE_SPOT = Point(0.0, 0.0)
 
 

@@ -35,6 +35,7 @@ from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.kicking import clamp_ball
 from soccermdp.domain.roles import Role
 from soccermdp.domain.sim.types import (
+    GOALIE_NUMBER,
     Annotation,
     BodySpec,
     KickCandidate,
@@ -48,7 +49,7 @@ from soccermdp.domain.situation import RobotState, Situation, bad_heading, check
 from soccermdp.domain.skills.goalie import keep_goal, should_clear
 from soccermdp.domain.skills.goto import go_to
 from soccermdp.domain.skills.kick import approach_and_kick
-from soccermdp.domain.teams.base import GOALIE_NUMBER, TeamBrain, is_goalie
+from soccermdp.domain.teams.base import TeamBrain, is_goalie
 from soccermdp.domain.teams.priority import formation_target
 from soccermdp.domain.teams.striker import shoot
 from soccermdp.errors import InputError

@@ -2,15 +2,14 @@
 
 :func:`play` must play exactly the match ``soccermdp match`` plays for the
 same options and seed (the replay guarantee; ``tests/infra/tournament``
-checks it against ``soccermdp.infra.match_cli``).  It mirrors the set-up of
-``match_cli.play`` (preset, noise profile, world, kick-off state, seed
-streams, one brain per robot) because that function has no way to add a
-sink yet; once it takes ``sinks=``, this module should call it instead.
+checks it against ``soccermdp.infra.match_cli``): both set the match up with
+:func:`~soccermdp.infra.match_cli.match_config` and
+:func:`~soccermdp.infra.match_cli.match_setup` (preset, noise profile, world,
+kick-off state, seed streams, one brain per robot) and differ only in the sinks.
 """
 
 from __future__ import annotations
 
-import math
 import os
 import re
 import socket
@@ -19,21 +18,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from soccermdp import __version__
-from soccermdp.domain.config import preset
-from soccermdp.domain.sim.match import (
-    LocalBrains,
-    MatchConfig,
-    check_placement,
-    match_start,
-    match_streams,
-    run_match,
-)
-from soccermdp.domain.sim.noise import noise_profile
-from soccermdp.domain.sim.spec import MAX_DURATION, MAX_ROBOTS, sim_spec
-from soccermdp.domain.sim.types import Brain, RobotKey, Side
+from soccermdp.domain.sim.match import run_match
 from soccermdp.domain.stats import MatchStats, StatsSink
 from soccermdp.errors import InputError
-from soccermdp.infra.match_cli import registry_resolve, registry_teams
+from soccermdp.infra.match_cli import match_config, match_setup, registry_resolve, registry_teams
 from soccermdp.infra.matchlog import LogWriter
 from soccermdp.infra.tournament.plan import MatchOptions, MatchTask
 
@@ -73,16 +61,8 @@ def check_teams(names: tuple[str, ...]) -> None:
 
 def check_options(options: MatchOptions) -> None:
     """Reject options ``soccermdp match`` would reject, before anything is played or written."""
-    p = preset(options.field, "--field")
-    noise_profile(options.noise, "--noise")
-    d = options.duration
-    if not math.isfinite(d) or not 0.0 < d <= MAX_DURATION:
-        raise InputError("--duration", f"must be a number of seconds in (0, {MAX_DURATION:g}], got {d!r}")
-    if options.robots is not None and not 1 <= options.robots <= MAX_ROBOTS:
-        raise InputError("--robots", f"must be between 1 and {MAX_ROBOTS}, got {options.robots}")
-    check_placement(options.placement, "--placement")
-    spec = sim_spec(p, options.robots)
-    MatchConfig(spec, noise_profile(options.noise), d, 0, preset_name=p.name, placement=options.placement)
+    o = options
+    match_config(o.field, o.noise, o.duration, 0, o.robots, o.placement)
 
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9._@=,+-]")
@@ -116,18 +96,9 @@ def play(task: MatchTask, log_dir: str | None = None) -> MatchRecord:
     """
     t0 = time.perf_counter()
     o = task.options
-    p = preset(o.field, "--field")
-    noise = noise_profile(o.noise, "--noise")
-    spec = sim_spec(p, o.robots)
+    p, config = match_config(o.field, o.noise, o.duration, task.seed, o.robots, o.placement)
     home, away = registry_resolve(task.home), registry_resolve(task.away)
-    config = MatchConfig(spec, noise, o.duration, task.seed, preset_name=p.name, placement=o.placement)
-    start = match_start(config)
-    keys = tuple(r.key for r in start.robots)
-    streams = match_streams(task.seed, keys)
-    brains: dict[RobotKey, Brain] = {}
-    for k in keys:
-        team = home if k.side is Side.HOME else away
-        brains[k] = team.make(k.number, p, streams.brains[k])
+    setup = match_setup(p, config)
     sink = StatsSink()
     sinks: list[StatsSink | LogWriter] = [sink]
     final = part = None
@@ -135,7 +106,8 @@ def play(task: MatchTask, log_dir: str | None = None) -> MatchRecord:
         final = Path(log_dir) / log_name(task)
         part = final.with_name(f".{final.name}.{os.getpid()}.partial")
         sinks.append(LogWriter(part))
-    result = run_match(config, start, LocalBrains(brains), sinks, (home.name, away.name), streams)
+    pool = setup.local_brains(home, away)
+    result = run_match(config, setup.start, pool, sinks, (home.name, away.name), setup.streams)
     if final is not None and part is not None:
         os.replace(part, final)
     assert sink.stats is not None
