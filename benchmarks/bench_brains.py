@@ -6,7 +6,7 @@ drifting across the field and every robot jittering a little per think, so the w
 the roles see realistic, changing input.  Every field player of the home team thinks.
 
 A second table times the dominant team's region pick (the costliest baseline kernel) against
-the plain numpy version it replaced (``tests/domain/teams/test_dominant_kernel.py`` checks they
+the plain numpy version (the reference: ``tests/domain/teams/test_dominant_kernel.py`` checks they
 pick the same point), as a ratio.
 """
 
@@ -95,7 +95,7 @@ def p99(xs: list[float]) -> float:
 
 def dominant_table(sizes: list[str], runs: int) -> None:
     print("\ndominant region pick, attacking, robot 3 (us per call; median of runs of 200 calls):")
-    print(f"{'preset':9s} {'robots':>6} {'numpy 0.2.0':>12} {'compiled':>9} {'ratio':>6}")
+    print(f"{'preset':9s} {'robots':>6} {'numpy':>12} {'compiled':>9} {'ratio':>6}")
     body = BodySpec()
     for name in sizes:
         p = PRESETS[name]

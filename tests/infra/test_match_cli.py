@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from soccermdp.domain.config import Preset
-from soccermdp.domain.sim.types import Brain
+from soccermdp.domain.sim.types import BodySpec, Brain
 from soccermdp.errors import InputError
 from soccermdp.infra import cli, match_cli
 from tests.domain.sim.brains import STANDOFF, Chaser, Stander
@@ -24,7 +24,9 @@ class Scripted:
     name: str
     description: str
 
-    def make(self, number: int, preset: Preset, rng: np.random.Generator) -> Brain:
+    def make(
+        self, number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None
+    ) -> Brain:
         if self.name == "stander" or number == 1:
             return Stander()
         return Chaser(aim_y=float(rng.uniform(-0.3, 0.3)))

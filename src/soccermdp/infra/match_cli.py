@@ -17,8 +17,6 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Protocol
 
-import numpy as np
-
 from soccermdp.domain.config import Preset, preset
 from soccermdp.domain.sim.match import (
     BrainPool,
@@ -36,7 +34,7 @@ from soccermdp.domain.sim.noise import PROFILES, noise_profile
 from soccermdp.domain.sim.scenario import parse_scenario, scenario_state
 from soccermdp.domain.sim.spec import check_duration, check_robots, sim_spec
 from soccermdp.domain.sim.state import SimState
-from soccermdp.domain.sim.types import Brain, RobotKey, Side
+from soccermdp.domain.sim.types import Brain, BrainFactory, RobotKey, Side
 from soccermdp.errors import InputError
 
 if TYPE_CHECKING:
@@ -52,7 +50,8 @@ class TeamFactory(Protocol):
     @property
     def description(self) -> str: ...
 
-    def make(self, number: int, preset: Preset, rng: np.random.Generator) -> Brain: ...
+    @property
+    def make(self) -> BrainFactory: ...
 
 
 Resolver = Callable[[str], TeamFactory]

@@ -20,7 +20,6 @@ import socket
 import sys
 import threading
 import time
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, TextIO
 
@@ -32,6 +31,7 @@ from soccermdp.domain.sim.guard import safe_think
 from soccermdp.domain.sim.types import (
     GOALIE_NUMBER,
     Brain,
+    BrainFactory,
     GamePhase,
     Perception,
     SeenRobot,
@@ -39,9 +39,6 @@ from soccermdp.domain.sim.types import (
 )
 from soccermdp.infra import protocol
 from soccermdp.infra.protocol import ProtocolError
-
-#: Makes one robot's brain: (robot number, preset, rng) -> Brain.
-BrainFactory = Callable[[int, Preset, np.random.Generator], Brain]
 
 #: Back-off between reconnection attempts (s): doubled from FIRST up to LAST.
 BACKOFF_FIRST = 0.05

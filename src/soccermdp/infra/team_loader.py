@@ -21,7 +21,8 @@ import inspect
 from collections.abc import Callable
 from typing import Any, cast
 
-from soccermdp.domain.teams.registry import ALIASES, BrainFactory, TeamSpec, get_team, list_teams
+from soccermdp.domain.sim.types import BrainFactory
+from soccermdp.domain.teams.registry import ALIASES, TeamSpec, get_team, list_teams
 from soccermdp.errors import InputError
 
 #: The entry-point group installed teams register in.

@@ -1,8 +1,9 @@
-"""The compiled simulator kernels against the plain Python formulas they replace, bit for bit.
+"""The compiled simulator kernels against plain Python formulas, bit for bit.
 
-Each reference below is the Python the kernel replaced (engine tick loop,
-perception, READY rules), written with ``math`` on Python floats; the kernels
-must agree to the last bit (``_same`` compares the float64 bit patterns).
+Each reference below is the kernel's arithmetic as plain Python (engine tick loop,
+perception, READY rules), written with ``math`` on Python floats, the form that is
+easy to read and check; the kernels must agree to the last bit (``_same`` compares
+the float64 bit patterns).
 """
 
 from __future__ import annotations
@@ -92,7 +93,7 @@ def _control_reference(
     moving: bool,
     k: list[float],
 ) -> list[float]:
-    """The tick loop's Python before it was compiled (engine.py), on lists; returns vel."""
+    """The tick loop as plain Python (the reference for ``control_tick``), on lists; returns vel."""
     n = len(rob)
     a, cw, ct, dec, acc, tacc, dt = k
     if walk_noise:

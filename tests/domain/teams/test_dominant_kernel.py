@@ -1,4 +1,4 @@
-"""The compiled dominant-region pick and Voronoi cell against the plain numpy versions they replaced."""
+"""The compiled dominant-region pick and Voronoi cell against plain numpy versions (the reference)."""
 
 from __future__ import annotations
 

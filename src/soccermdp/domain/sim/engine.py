@@ -22,8 +22,9 @@ the returned state).  The match runner uses it between decisions.
 
 The per-tick arithmetic (walking noise, ball friction, the walking
 controller; READY's end conditions) is compiled
-(:mod:`~soccermdp.domain.sim.tick_kernel`, bit-identical to the Python
-formulas it replaced); kicks, the referee's decisions and events stay here.
+(:mod:`~soccermdp.domain.sim.tick_kernel`, bit-identical to the plain Python
+formulas ``tests/domain/sim/test_tick_kernel.py`` holds it to); kicks, the
+referee's decisions and events stay here.
 """
 
 from __future__ import annotations

@@ -1,9 +1,9 @@
 """The simulator's per-tick arithmetic, compiled (numba, cached on disk).
 
 :meth:`soccermdp.domain.sim.engine.Engine.advance` runs at the physics rate
-(100 Hz), and the Python it used to run per robot per tick cost more than the
-physics step itself.  :func:`control_tick` is that loop (walking noise, ball
-friction, the walking controller), :func:`ready_status` READY's end
+(100 Hz), and this arithmetic, per robot per tick, costs more than the
+physics step itself when run as Python.  :func:`control_tick` is that loop
+(walking noise, ball friction, the walking controller), :func:`ready_status` READY's end
 conditions (checked every tick of READY), :func:`seen_poses` the noisy poses
 of a perception, all written against plain float64 arrays.  The kick logic,
 the referee's decisions and everything that makes objects or events stay in

@@ -19,11 +19,14 @@ from __future__ import annotations
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from enum import Enum
-from typing import Protocol, overload
+from typing import TYPE_CHECKING, Protocol, overload
 
 import numpy as np
 
 from soccermdp.domain.frame import Point, Pose
+
+if TYPE_CHECKING:
+    from soccermdp.domain.config import Preset
 
 
 class Side(Enum):
@@ -310,7 +313,7 @@ class BodySpec:
     max_sideways: float = 0.12
     max_turn: float = 1.0
     max_accel: float = 0.5
-    #: Turn-rate change limit (rad/s^2); added for the engine, default keeps old code valid.
+    #: Turn-rate change limit (rad/s^2): a walk engine ramps its turning up, it cannot jump.
     max_turn_accel: float = 4.0
     kick_duration: float = 0.6
     kick_zone_x: tuple[float, float] = (0.10, 0.24)
@@ -330,3 +333,15 @@ class Brain(Protocol):
 
     def think(self, perception: Perception) -> tuple[RobotCommand, Annotation]: ...
 
+
+class BrainFactory(Protocol):
+    """What a team is: it makes the brain of robot ``number`` (:data:`GOALIE_NUMBER` is the
+    goalie) for a preset, from that robot's own random stream; ``body`` defaults to BodySpec().
+
+    The registry, plugin teams (docs/brain-api.md), the match, the tournament and the
+    robot process all take this one type.
+    """
+
+    def __call__(
+        self, number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None
+    ) -> Brain: ...

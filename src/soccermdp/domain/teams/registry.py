@@ -3,12 +3,8 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Protocol
 
-import numpy as np
-
-from soccermdp.domain.config import Preset
-from soccermdp.domain.sim.types import BodySpec, Brain
+from soccermdp.domain.sim.types import BrainFactory
 from soccermdp.domain.teams.bhuman import make_bhuman
 from soccermdp.domain.teams.chaser import make_chaser
 from soccermdp.domain.teams.compact import make_compact
@@ -20,14 +16,6 @@ from soccermdp.domain.teams.priority import make_priority
 from soccermdp.domain.teams.villa import make_villa
 from soccermdp.domain.teams.voronoi import make_voronoi
 from soccermdp.errors import InputError
-
-
-class BrainFactory(Protocol):
-    """Makes the brain of robot ``number`` (1 is the goalie); ``body`` defaults to BodySpec()."""
-
-    def __call__(
-        self, number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None
-    ) -> Brain: ...
 
 
 @dataclass(frozen=True, slots=True)

@@ -45,7 +45,8 @@ class MatchOptions:
         return out
 
     def to_json(self) -> dict[str, Any]:
-        """As stored; ``placement`` only when set, so files made before it existed still match."""
+        """As stored; ``placement`` only when set: options without it store as they always did,
+        so a results file is resumed whichever version wrote it."""
         out: dict[str, Any] = {
             "duration": self.duration, "noise": self.noise, "field": self.field, "robots": self.robots
         }
