@@ -46,6 +46,7 @@ def test_log_round_trip(tmp_path: Path) -> None:
     assert h["options"]["noise"] == "realistic"
     assert h["options"]["duration"] == 30.0
     assert len(h["robots"]) == 6
+    assert h["field"]["centre_circle_radius"] == SPEC.field.centre_circle_radius == 0.6  # the viewer draws it
     # frames at 10 Hz from t = 0 to the end
     ts = [f["t"] for f in log.frames]
     assert ts[0] == 0.0

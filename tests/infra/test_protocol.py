@@ -215,7 +215,7 @@ def test_the_match_object_says_what_a_client_needs() -> None:
     assert m["robots"] == {"home": list(range(1, 8)), "away": list(range(1, 8))}
     assert (m["halves"], m["half_duration"], m["duration"], m["decision_period"]) == (2, 300.0, 600.0, 0.1)
     assert m["field"]["length"] == 9.0
-    assert m["field"]["centre_circle_radius"] == spec.referee.centre_circle_radius
+    assert m["field"]["centre_circle_radius"] == spec.field.centre_circle_radius == 0.75  # the preset's
     assert m["ball"]["radius"] == spec.ball.radius
     body = m["body"]
     assert {f.name for f in dataclasses.fields(spec.body)} == set(body)

@@ -33,18 +33,29 @@ def _finite_positive(key: str, value: float) -> float:
     return float(value)
 
 
+#: The centre circle's radius (m) of a field that names none: the SPL 2009 field's (1.2 m across).
+CENTRE_CIRCLE_RADIUS = 0.6
+
+
 @dataclass(frozen=True, slots=True)
 class FieldSpec:
-    """Field dimensions in metres: length L (x), width W (y), goal width G."""
+    """Field dimensions in metres: length L (x), width W (y), goal width G, and the markings
+    the rules use: the centre circle's radius (the defenders stay outside it at a kick-off).
+
+    The markings are the field's, one value per preset, read by the referee, the skills,
+    the viewer (through the match log) and the robot protocol's welcome.
+    """
 
     length: float
     width: float
     goal_width: float
+    centre_circle_radius: float = CENTRE_CIRCLE_RADIUS
 
     def __post_init__(self) -> None:
         _finite_positive("field.length", self.length)
         _finite_positive("field.width", self.width)
         _finite_positive("field.goal_width", self.goal_width)
+        _finite_positive("field.centre_circle_radius", self.centre_circle_radius)
         for key, v in (("field.length", self.length), ("field.width", self.width)):
             if v > MAX_FIELD:
                 raise InputError(key, f"{v:g} m is not a soccer field (at most {MAX_FIELD:g} m)")
@@ -150,12 +161,14 @@ class Preset:
     description: str = ""
 
 
+#: Centre circles after the rule books: SPL 2009 (6 x 4 m) 1.2 m across; SPL since 2020
+#: (9 x 6 m) 1.5 m across; SSL 1.0 m across (radius 0.5 m).
 PRESETS: dict[str, Preset] = {
     p.name: p
     for p in (
         Preset(
             "spl2009",
-            FieldSpec(6.0, 4.0, 1.4),
+            FieldSpec(6.0, 4.0, 1.4, centre_circle_radius=0.6),
             3,
             DecisionParams(),  # the defaults are the paper's, on its field
             robot_speed=0.2,
@@ -163,7 +176,7 @@ PRESETS: dict[str, Preset] = {
         ),
         Preset(
             "spl2020",
-            FieldSpec(9.0, 6.0, 1.5),
+            FieldSpec(9.0, 6.0, 1.5, centre_circle_radius=0.75),
             5,
             DecisionParams(kicks=(1.125, 2.25, 3.375, 4.5)),
             robot_speed=0.25,
@@ -171,7 +184,7 @@ PRESETS: dict[str, Preset] = {
         ),
         Preset(
             "spl2023",
-            FieldSpec(9.0, 6.0, 1.5),
+            FieldSpec(9.0, 6.0, 1.5, centre_circle_radius=0.75),
             7,
             DecisionParams(kicks=(1.125, 2.25, 3.375, 4.5)),
             robot_speed=0.3,
@@ -179,7 +192,7 @@ PRESETS: dict[str, Preset] = {
         ),
         Preset(
             "ssl-b",
-            FieldSpec(9.0, 6.0, 1.0),
+            FieldSpec(9.0, 6.0, 1.0, centre_circle_radius=0.5),
             6,
             DecisionParams(kicks=(1.5, 3.0, 4.5, 6.0)),
             robot_speed=2.0,

@@ -77,6 +77,7 @@ def header_json(h: MatchHeader) -> dict[str, Any]:
             "length": spec.field.length,
             "width": spec.field.width,
             "goal_width": spec.field.goal_width,
+            "centre_circle_radius": spec.field.centre_circle_radius,
             "border": spec.border,
             "goal_depth": spec.goal_depth,
             "kicks": list(spec.kicks),

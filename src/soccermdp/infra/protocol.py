@@ -283,7 +283,7 @@ def match_json(
             "goal_depth": spec.goal_depth,
             "border": spec.border,
             "post_radius": spec.post_radius,
-            "centre_circle_radius": spec.referee.centre_circle_radius,
+            "centre_circle_radius": f.centre_circle_radius,
             "penalty_area": {"depth": pa.front - pa.goal_line, "width": 2.0 * pa.half_width},
         },
         "ball": {"radius": spec.ball.radius, "deceleration": spec.ball.deceleration},

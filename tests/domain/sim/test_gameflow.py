@@ -63,7 +63,7 @@ def test_kickoff_flow_from_the_start(spec: SimSpec, tmp_path: Path) -> None:
         own_x = x if side == "home" else -x
         assert own_x <= 0.0
         if side == "away":
-            assert math.hypot(x, y) >= spec.referee.centre_circle_radius
+            assert math.hypot(x, y) >= spec.field.centre_circle_radius
     # the kick-off: the home striker touches the ball first
     kicks = [e for e in log.events if e["kind"] == "kick"]
     assert kicks

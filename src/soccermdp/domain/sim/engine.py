@@ -181,7 +181,7 @@ class Engine:
         #: ready_status's constants (see its docstring; inside: FieldSpec.contains with margin -radius).
         inside = (f.half_length + -spec.body.radius, f.half_width + -spec.body.radius)
         still = (rs.still_speed, rs.still_turn)
-        field = (f.half_length, f.half_width, rs.centre_circle_radius)
+        field = (f.half_length, f.half_width, f.centre_circle_radius)
         self._ready_k = np.array([rs.arrive_tolerance, *still, *inside, *field])
         self._stuck_r2 = rs.stuck_radius**2
         self._stuck_t = rs.stuck_time - _EPS

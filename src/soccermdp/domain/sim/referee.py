@@ -58,7 +58,7 @@ def kickoff_poses(spec: SimSpec, kicking: bool) -> tuple[Pose, ...]:
         if kicking:
             poses.append(Pose(-kick_standoff(spec), 0.0, 0.0))
         else:
-            poses.append(Pose(-(spec.referee.centre_circle_radius + spec.body.radius + 0.15), 0.0, 0.0))
+            poses.append(Pose(-(f.centre_circle_radius + spec.body.radius + 0.15), 0.0, 0.0))
     rest = n - 2
     col = 0
     while rest > 0:
@@ -92,7 +92,7 @@ def legal_kickoff_xy(spec: SimSpec, x: float, y: float, kicking: bool) -> bool:
     """
     f = spec.field
     return bool(
-        legal_kickoff_at(x, y, kicking, f.half_length, f.half_width, spec.referee.centre_circle_radius)
+        legal_kickoff_at(x, y, kicking, f.half_length, f.half_width, f.centre_circle_radius)
     )
 
 

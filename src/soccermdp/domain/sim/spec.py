@@ -62,7 +62,8 @@ class BallSpec:
 
 @dataclass(frozen=True, slots=True)
 class RefereeSpec:
-    """Game-controller timings and rule parameters (seconds, metres)."""
+    """Game-controller timings and rule parameters (seconds, metres); the field's markings
+    (the centre circle) are the :class:`FieldSpec`'s."""
 
     initial_duration: float = 1.0
     #: READY ends after this long, or earlier once every robot stands at its kick-off pose.
@@ -70,7 +71,6 @@ class RefereeSpec:
     set_duration: float = 3.0
     #: The kick-off is "in progress" until the ball is touched or this much playing time passed.
     kickoff_free_time: float = 10.0
-    centre_circle_radius: float = 0.6
     #: A robot at most this far from its kick-off pose counts as arrived (READY ends early).
     arrive_tolerance: float = 0.15
     #: READY also ends once every robot has stood still (walk speed <= still_speed m/s,

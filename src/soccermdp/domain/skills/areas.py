@@ -1,9 +1,8 @@
-"""Field markings the skills need but :class:`FieldSpec` does not carry.
+"""Field areas the skills use.
 
-Derived from the field size so every preset gets them: the penalty area is
-0.1 L deep and G + 1.6 m wide (SPL 2009: 0.6 x 3.0 m), the centre circle has
-radius max(0.6 m, L / 12) (0.6 m on the 6 m field, 0.75 m on the 9 m field, as
-in the SPL).
+The penalty area is derived from the field size so every preset gets one: 0.1 L
+deep and G + 1.6 m wide (SPL 2009: 0.6 x 3.0 m).  The centre circle is the field
+preset's (:attr:`FieldSpec.centre_circle_radius`), the one the referee applies.
 """
 
 from __future__ import annotations
@@ -29,10 +28,6 @@ class PenaltyArea:
 def own_penalty_area(field: FieldSpec) -> PenaltyArea:
     hx = field.half_length
     return PenaltyArea(-hx, -hx + 0.1 * field.length, min(field.half_width, 0.5 * field.goal_width + 0.8))
-
-
-def centre_circle_radius(field: FieldSpec) -> float:
-    return max(0.6, field.length / 12.0)
 
 
 def own_goal_centre(field: FieldSpec) -> Point:

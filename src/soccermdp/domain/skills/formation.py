@@ -14,7 +14,7 @@ number   kick-off pose               why
          0.35 m, 0)
 2        (-0.3 m, 0) with kick-off,  the striker: takes the kick-off from just
          else (-(R + 0.2 m), 0)      behind the ball (inside the centre circle
-                                     of radius R (skills.areas), which only the
+                                     of radius R (the field preset's), which only the
                                      kicking team may enter), else waits
                                      outside it
 3, 4     (-0.45, -+0.4)              defenders / supporters either side
@@ -31,7 +31,6 @@ from functools import lru_cache
 from soccermdp.domain.config import FieldSpec
 from soccermdp.domain.frame import Pose
 from soccermdp.domain.sim.types import GOALIE_NUMBER, STAND, BodySpec, GamePhase, Perception, RobotCommand
-from soccermdp.domain.skills.areas import centre_circle_radius
 from soccermdp.domain.skills.goalie import guard_point
 from soccermdp.domain.skills.goto import go_to
 
@@ -53,7 +52,7 @@ def kickoff_pose(number: int, field: FieldSpec, our_kickoff: bool) -> Pose:
     if number == GOALIE_NUMBER:
         return guard_point(field, None)
     if number == 2:
-        x = -KICKOFF_DISTANCE if our_kickoff else -(centre_circle_radius(field) + 0.2)
+        x = -KICKOFF_DISTANCE if our_kickoff else -(field.centre_circle_radius + 0.2)
         return Pose(x, 0.0, 0.0)
     fx, fy = _FRACTIONS.get(number, (-0.6, ((number % 5) - 2) * 0.35))
     return Pose(fx * field.half_length, fy * field.half_width, 0.0)

@@ -87,7 +87,7 @@ def _draw_field(ax: Axes, scene: Scene) -> None:
     lw = 2.0
     ax.add_patch(Rectangle((-hl, -hw), f.length, f.width, fill=False, ec=LINE, lw=lw, zorder=2))
     ax.plot([0, 0], [-hw, hw], color=LINE, lw=lw, zorder=2)
-    ax.add_patch(Circle((0, 0), 0.1 * f.length, fill=False, ec=LINE, lw=lw, zorder=2))
+    ax.add_patch(Circle((0, 0), f.centre_circle_radius, fill=False, ec=LINE, lw=lw, zorder=2))
     pd, pw = penalty_area(f.length, f.width, f.goal_width)
     for x0 in (-hl, hl - pd):
         ax.add_patch(Rectangle((x0, -pw), pd, 2 * pw, fill=False, ec=LINE, lw=lw, zorder=2))

@@ -20,6 +20,9 @@ from soccermdp.infra.viewer.adapter import ReplayLog, moment
 BORDER = 0.7
 GOAL_DEPTH = 0.5
 ROBOT_RADIUS = 0.12
+#: The centre circle of a log that names none: every log before the field carried it was
+#: refereed with 0.6 m.
+CENTRE_CIRCLE_RADIUS = 0.6
 
 
 @dataclass(frozen=True, slots=True)
@@ -30,6 +33,7 @@ class FieldGeometry:
     border: float = BORDER
     goal_depth: float = GOAL_DEPTH
     robot_radius: float = ROBOT_RADIUS
+    centre_circle_radius: float = CENTRE_CIRCLE_RADIUS
 
 
 @dataclass(frozen=True, slots=True)
@@ -174,6 +178,7 @@ def scene_from_log(log: ReplayLog, t: float, side: str = "home", number: int | N
         float(fh.get("border", BORDER)),
         float(fh.get("goal_depth", GOAL_DEPTH)),
         float(fh.get("robot_radius", ROBOT_RADIUS)),
+        float(fh.get("centre_circle_radius", CENTRE_CIRCLE_RADIUS)),
     )
     frame, dec = moment(log, t)
     keys = [(str(k[0]), int(k[1])) for k in h["robots"]]

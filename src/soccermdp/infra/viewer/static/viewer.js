@@ -39,6 +39,8 @@
     return {
       L: f.length, W: f.width, G: f.goal_width, border: f.border ?? 0.7, depth: f.goal_depth ?? 0.5,
       robot: f.robot_radius ?? 0.12, ball: f.ball_radius ?? 0.0325,
+      // the field preset's centre circle (logs that name none were refereed with 0.6 m)
+      circle: f.centre_circle_radius ?? 0.6,
     };
   }
 
@@ -275,7 +277,7 @@
     const [mx0, my0] = toCanvas(0, g.W / 2), [mx1, my1] = toCanvas(0, -g.W / 2);
     ctx.moveTo(mx0, my0); ctx.lineTo(mx1, my1); ctx.stroke();
     const [cx, cy] = toCanvas(0, 0);
-    ctx.beginPath(); ctx.arc(cx, cy, 0.1 * g.L * v.scale, 0, 2 * Math.PI); ctx.stroke();
+    ctx.beginPath(); ctx.arc(cx, cy, g.circle * v.scale, 0, 2 * Math.PI); ctx.stroke();
     ctx.fillStyle = COLORS.line; ctx.beginPath(); ctx.arc(cx, cy, lw, 0, 2 * Math.PI); ctx.fill();
     // penalty areas: 0.1 L deep, G + 1.6 m wide (at most the field), as the skills use them
     const pd = 0.1 * g.L, pw = Math.min(g.W / 2, g.G / 2 + 0.8);
