@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass
 from dataclasses import field as dc_field
 
+from soccermdp.domain.sim.types import BodySpec
 from soccermdp.errors import InputError
 
 #: Tolerance (metres) used when a distance is compared with the kick range, so
@@ -150,19 +151,29 @@ class DecisionParams:
 
 @dataclass(frozen=True, slots=True)
 class Preset:
-    """A named league set-up: field, team size, decision defaults, robot speed."""
+    """A named league set-up: field, team size, decision defaults, the robots' body."""
 
     name: str
     field: FieldSpec
     robots_per_team: int
     decision: DecisionParams = dc_field(default_factory=DecisionParams)
-    #: Nominal walking speed (m/s); only ratios of speeds enter the decisions.
-    robot_speed: float = 0.2
+    #: The body every robot of the preset has: the simulator walks it, the teams' skills
+    #: steer it, and the decision's speed is its (:attr:`robot_speed`).
+    body: BodySpec = dc_field(default_factory=BodySpec)
     description: str = ""
+
+    @property
+    def robot_speed(self) -> float:
+        """The nominal walking speed (m/s) the decisions price reach times with: the body's
+        forward limit.  Absolute, not only a ratio: lining a kick up costs ``align_time`` s
+        per radian while the nearest opponent walks ``distance / robot_speed`` s to the ball."""
+        return self.body.max_forward
 
 
 #: Centre circles after the rule books: SPL 2009 (6 x 4 m) 1.2 m across; SPL since 2020
-#: (9 x 6 m) 1.5 m across; SSL 1.0 m across (radius 0.5 m).
+#: (9 x 6 m) 1.5 m across; SSL 1.0 m across (radius 0.5 m).  Bodies: every preset is played
+#: by the NAO-like :class:`BodySpec` (0.2 m/s forward), the only body the simulator and the
+#: skills model; a preset with faster robots says so in its body, and its decisions follow.
 PRESETS: dict[str, Preset] = {
     p.name: p
     for p in (
@@ -171,7 +182,7 @@ PRESETS: dict[str, Preset] = {
             FieldSpec(6.0, 4.0, 1.4, centre_circle_radius=0.6),
             3,
             DecisionParams(),  # the defaults are the paper's, on its field
-            robot_speed=0.2,
+            body=BodySpec(),
             description="RoboCup SPL 2009 (the paper's league): 6 x 4 m, goal 1.4 m, 3 robots",
         ),
         Preset(
@@ -179,7 +190,7 @@ PRESETS: dict[str, Preset] = {
             FieldSpec(9.0, 6.0, 1.5, centre_circle_radius=0.75),
             5,
             DecisionParams(kicks=(1.125, 2.25, 3.375, 4.5)),
-            robot_speed=0.25,
+            body=BodySpec(),
             description="RoboCup SPL 2020-2022: 9 x 6 m, goal 1.5 m, 5 robots",
         ),
         Preset(
@@ -187,7 +198,7 @@ PRESETS: dict[str, Preset] = {
             FieldSpec(9.0, 6.0, 1.5, centre_circle_radius=0.75),
             7,
             DecisionParams(kicks=(1.125, 2.25, 3.375, 4.5)),
-            robot_speed=0.3,
+            body=BodySpec(),
             description="RoboCup SPL since 2023: 9 x 6 m, goal 1.5 m, 7 robots",
         ),
         Preset(
@@ -195,8 +206,8 @@ PRESETS: dict[str, Preset] = {
             FieldSpec(9.0, 6.0, 1.0, centre_circle_radius=0.5),
             6,
             DecisionParams(kicks=(1.5, 3.0, 4.5, 6.0)),
-            robot_speed=2.0,
-            description="RoboCup SSL division B: 9 x 6 m, goal 1.0 m, 6 robots",
+            body=BodySpec(),
+            description="RoboCup SSL division B's field (9 x 6 m, goal 1.0 m), 6 NAO-like robots",
         ),
     )
 }

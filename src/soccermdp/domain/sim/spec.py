@@ -136,6 +136,6 @@ class SimSpec:
 
 
 def sim_spec(preset: Preset, robots_per_team: int | None = None) -> SimSpec:
-    """The world of ``preset``: its field, its kick set, NAO-like bodies."""
+    """The world of ``preset``: its field, its kick set, its robots' body."""
     n = preset.robots_per_team if robots_per_team is None else robots_per_team
-    return SimSpec(field=preset.field, kicks=preset.decision.kicks, robots_per_team=n)
+    return SimSpec(field=preset.field, kicks=preset.decision.kicks, robots_per_team=n, body=preset.body)

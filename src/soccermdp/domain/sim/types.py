@@ -336,7 +336,7 @@ class Brain(Protocol):
 
 class BrainFactory(Protocol):
     """What a team is: it makes the brain of robot ``number`` (:data:`GOALIE_NUMBER` is the
-    goalie) for a preset, from that robot's own random stream; ``body`` defaults to BodySpec().
+    goalie) for a preset, from that robot's own random stream; ``body`` defaults to the preset's.
 
     The registry, plugin teams (docs/brain-api.md), the match, the tournament and the
     robot process all take this one type.

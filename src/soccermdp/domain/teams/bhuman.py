@@ -348,4 +348,4 @@ class BHumanBrain(TeamBrain):
 def make_bhuman(
     number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None
 ) -> BHumanBrain:
-    return BHumanBrain(number, preset, rng, body or BodySpec())
+    return BHumanBrain(number, preset, rng, body or preset.body)

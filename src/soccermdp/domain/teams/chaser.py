@@ -26,4 +26,4 @@ class ChaserBrain(TeamBrain):
 def make_chaser(
     number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None
 ) -> ChaserBrain:
-    return ChaserBrain(number, preset, rng, body or BodySpec())
+    return ChaserBrain(number, preset, rng, body or preset.body)

@@ -187,4 +187,4 @@ class CompactBrain(TeamBrain):
 def make_compact(
     number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None
 ) -> CompactBrain:
-    return CompactBrain(number, preset, rng, body or BodySpec())
+    return CompactBrain(number, preset, rng, body or preset.body)

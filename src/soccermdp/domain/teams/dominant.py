@@ -228,4 +228,4 @@ class DominantBrain(PositioningBaseline):
 def make_dominant(
     number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None
 ) -> DominantBrain:
-    return DominantBrain(number, preset, rng, body or BodySpec())
+    return DominantBrain(number, preset, rng, body or preset.body)

@@ -301,4 +301,4 @@ class HeliosBrain(TeamBrain):
 def make_helios(
     number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None
 ) -> HeliosBrain:
-    return HeliosBrain(number, preset, rng, body or BodySpec())
+    return HeliosBrain(number, preset, rng, body or preset.body)

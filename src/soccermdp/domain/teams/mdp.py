@@ -251,7 +251,7 @@ def _candidates(d: Decision) -> KickCandidates:
 
 
 def make_mdp(number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None) -> MdpBrain:
-    return MdpBrain(number, preset, rng, body or BodySpec())
+    return MdpBrain(number, preset, rng, body or preset.body)
 
 
 def mdp_variant(
@@ -267,7 +267,7 @@ def mdp_variant(
         p = preset
         if decision:
             p = replace(preset, decision=replace(preset.decision, **decision))  # type: ignore[arg-type]
-        brain = MdpBrain(number, p, rng, body or BodySpec())
+        brain = MdpBrain(number, p, rng, body or p.body)
         brain.variant = variant
         if variant.learned:
             from soccermdp.domain.learning.default import default_model

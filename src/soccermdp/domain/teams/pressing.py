@@ -204,4 +204,4 @@ class PressingBrain(TeamBrain):
 def make_pressing(
     number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None
 ) -> PressingBrain:
-    return PressingBrain(number, preset, rng, body or BodySpec())
+    return PressingBrain(number, preset, rng, body or preset.body)

@@ -228,4 +228,4 @@ class PriorityBrain(TeamBrain):
 def make_priority(
     number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None
 ) -> PriorityBrain:
-    return PriorityBrain(number, preset, rng, body or BodySpec())
+    return PriorityBrain(number, preset, rng, body or preset.body)

@@ -113,4 +113,4 @@ class VillaBrain(TeamBrain):
 def make_villa(
     number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None
 ) -> VillaBrain:
-    return VillaBrain(number, preset, rng, body or BodySpec())
+    return VillaBrain(number, preset, rng, body or preset.body)

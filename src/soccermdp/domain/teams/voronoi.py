@@ -115,4 +115,4 @@ class VoronoiBrain(PositioningBaseline):
 def make_voronoi(
     number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None
 ) -> VoronoiBrain:
-    return VoronoiBrain(number, preset, rng, body or BodySpec())
+    return VoronoiBrain(number, preset, rng, body or preset.body)
