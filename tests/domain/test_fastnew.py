@@ -73,3 +73,15 @@ class Derived:
 def test_refuses_classes_whose_init_does_more_than_assign(cls: type) -> None:
     with pytest.raises(TypeError):
         maker(cls)
+
+
+def test_made_functions_have_their_source_for_tracebacks() -> None:
+    """The generated constructors are registered in linecache, where a traceback reads their lines."""
+    import inspect
+    import linecache
+
+    made = maker(Slotted)
+    assert "def make_Slotted(a, b):" in inspect.getsource(made)
+    code = made.__code__
+    assert linecache.getline(code.co_filename, code.co_firstlineno).startswith("def make_Slotted")
+    assert linecache.getline(code.co_filename, code.co_firstlineno + 2).strip() == "set_a(o, a)"

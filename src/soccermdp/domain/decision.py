@@ -20,7 +20,7 @@ from soccermdp.domain.kicking import (
     clamp_ball,
     evaluate_kicks,
     kick_evaluation,
-    kick_set_of,
+    kick_set,
 )
 from soccermdp.domain.mdp import BallControlValue
 from soccermdp.domain.positioning import PositioningChoice, position_in_team, reach
@@ -108,7 +108,7 @@ def _solve_and_kick(
     the three separate steps, with less call overhead (tests/domain/test_decision.py)."""
     f, params = situation.field, situation.params
     z = clamp_ball(f, situation.ball)
-    angles, dists = kick_set_of(params)
+    angles, dists = kick_set(params)
     gamma, tol = params.gamma, VALUE_TOLERANCE
     v0, v1, policy = mdp.start_arrays(grid, start)
     sweeps, passes, residual, targets, q_us, q_them, outcomes, best, worst, d_own, d_opp = (

@@ -4,12 +4,19 @@ A frozen dataclass's generated ``__init__`` assigns every field through
 ``object.__setattr__``, looked up afresh per field and call.  The engine and
 the perception build about a hundred such small objects per 100 ms of
 simulated time (states, robot states, poses, perceptions), every robot's
-decision another dozen (values, kick tables, roles, decisions), and that
-construction was a good part of the cost.  :func:`maker` returns a function
-that builds the very same object (same class, same field values; nothing else
-happens in those ``__init__`` methods), about twice as fast: by calling the
-slots' descriptors directly, or, for a class without slots, by filling the
-instance's ``__dict__`` in one go.
+decision another dozen (values, kick tables, roles, decisions).  :func:`maker`
+returns a function that builds the very same object (same class, same field
+values; nothing else happens in those ``__init__`` methods), two to four times
+as fast: by calling the slots' descriptors directly, or, for a class without
+slots, by filling the instance's ``__dict__`` in one go.
+
+Kept because it earns its keep (issue 15, measured 2026-12-20 on the shared
+2-core machine, CPU time): a 120 s ``mdp-aligned`` v ``dominant`` match on
+spl2009 builds ~210,000 such objects, and the made functions save about 0.26 s
+of its ~1.1-1.3 s (about a fifth); with plain constructors the thinks of
+``mdp-aligned`` took 1.1x (3 a side) to 1.25x (7 a side) as long (medians of
+alternating runs).  The generated source is registered in :mod:`linecache`, so a
+traceback through a made function shows its lines.
 
 It accepts only frozen dataclasses without ``__post_init__`` and without
 ``init=False`` fields (where ``__init__`` does nothing but assign them all), and
@@ -20,6 +27,7 @@ defaults).
 from __future__ import annotations
 
 import dataclasses
+import linecache
 from collections.abc import Callable
 from typing import Any, TypeVar
 
@@ -46,6 +54,10 @@ def maker(cls: type[T]) -> Callable[..., T]:
     else:  # frozen blocks setattr, not the instance dict: what object.__setattr__ fills
         body = "    o.__dict__.update({" + ", ".join(f"{n!r}: {n}" for n in names) + "})\n"
     src = head + body + "    return o\n"
-    exec(src, ns)  # the source is built above from the dataclass's own field names
+    filename = f"<soccermdp.fastnew make_{cls.__module__}.{cls.__qualname__}>"
+    # the source is built above from the dataclass's own field names
+    exec(compile(src, filename, "exec"), ns)
+    # what a traceback (and inspect.getsource) reads for that file name
+    linecache.cache[filename] = (len(src), None, src.splitlines(keepends=True), filename)
     made: Callable[..., T] = ns[f"make_{cls.__name__}"]
     return made

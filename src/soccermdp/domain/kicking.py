@@ -100,20 +100,6 @@ def kick_set(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
     return angles, dists
 
 
-_last_set: tuple[DecisionParams, tuple[np.ndarray, np.ndarray]] | None = None
-
-
-def kick_set_of(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`kick_set`, remembering the last params object (hashing it costs more than the rest)."""
-    global _last_set
-    last = _last_set
-    if last is not None and last[0] is params:
-        return last[1]
-    out = kick_set(params)
-    _last_set = (params, out)
-    return out
-
-
 def aligned(
     ev: KickEvaluation, value: BallControlValue, kicker: Point, t_opp: float, align_time: float
 ) -> KickEvaluation:
@@ -195,7 +181,7 @@ def evaluate_kicks(
     Targets and outcomes stay the ideal, unblocked ones.
     """
     z = clamp_ball(field, ball)
-    angles, dists = kick_set_of(params)
+    angles, dists = kick_set(params)
     g = value.grid
     hl, hw, hg = 0.5 * field.length, 0.5 * field.width, 0.5 * field.goal_width
     v0, v1 = value.own, value.opp

@@ -107,10 +107,14 @@ class Situation:
         For the decision loop of a team (ten times a second per robot), which builds
         its situations from a perception it has already clamped and checked (with
         :func:`check_finite`, :func:`bad_heading`, :func:`check_roster`) in the same pass
-        that builds the position arrays (:func:`soccermdp.domain.teams.mdp.situation_of`):
-        checking again here was a tenth of a robot's thinking.  The object is the
-        same as the validating constructor's (frozen, same fields); ``own_xy`` /
-        ``opp_xy`` are the (n, 2) positions of the robots not penalised, read-only.
+        that builds the position arrays (:func:`soccermdp.domain.teams.mdp.situation_of`).
+        The object is the same as the validating constructor's (frozen, same fields);
+        ``own_xy`` / ``opp_xy`` are the (n, 2) positions of the robots not penalised, read-only.
+
+        Kept because it earns its keep (issue 15, measured 2026-12-20, timeit minima on the
+        shared machine): 1.6 us against the validating constructor's 24 us (3 a side) and
+        29 us (7 a side), once per think of an MDP team: a quarter of ``mdp-aligned``'s
+        think (median 60-100 us, ``benchmarks/bench_brains.py``).
         """
         s = object.__new__(cls)
         s.__dict__.update(

@@ -33,7 +33,7 @@ from soccermdp.domain.config import FieldSpec
 from soccermdp.domain.decision import Decision
 from soccermdp.domain.frame import Point
 from soccermdp.domain.grid import Grid, grid_for
-from soccermdp.domain.kicking import KickEvaluation, aligned, clamp_ball, kick_evaluation, kick_set_of
+from soccermdp.domain.kicking import KickEvaluation, aligned, clamp_ball, kick_evaluation, kick_set
 from soccermdp.domain.learning import features as ft
 from soccermdp.domain.learning.model import LearnedModel, sigmoid
 from soccermdp.domain.learning.samples import KickOutcome
@@ -213,7 +213,7 @@ def evaluate_kicks(
 ) -> KickEvaluation:
     """Every kick's Q for us (``q_us``) and, from our side, for the opponents (``q_them``)."""
     f = situation.field
-    angles, dists = kick_set_of(situation.params)
+    angles, dists = kick_set(situation.params)
     (op, og, oid), (pp, pg, pid) = own, opp
     targets, _, q_us, kind = kick_table(
         model, f, z, angles, dists, op, og, pp, pg, kicker_row(op, og, oid, z), value

@@ -114,6 +114,10 @@ def py_hypot(x: float, y: float) -> float:
     differential correction of the square root.  The squares are exact with
     either of CPython's ``dl_mul`` variants (Dekker's or fma), so the result is
     the same whichever one the interpreter was built with.
+
+    Not a speed trick but the bit-identity contract: with numba's ``math.hypot`` (libm) a
+    seeded match log differs (checked on issue 15's spl2009 log).  It costs ~45 ns a call
+    more than libm's (98 against 53 ns, measured 2026-12-20), about 0.5 % of a match.
     """
     a, b = abs(x), abs(y)
     if math.isinf(a) or math.isinf(b):
