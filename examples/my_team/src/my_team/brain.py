@@ -64,4 +64,4 @@ class MyBrain(TeamBrain):
 
 def make_team(number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None) -> MyBrain:
     """Walk behind the ball, face the goal, kick hard (an example team to copy)."""
-    return MyBrain(number, preset, rng, body or BodySpec())
+    return MyBrain(number, preset, rng, body or preset.body)
