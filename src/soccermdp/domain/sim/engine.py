@@ -162,6 +162,7 @@ class Engine:
         self._strike_at = self._kick_ticks - max(1, round(spec.kick_strike * self._kick_ticks))
         self._speeds: dict[float, float] = {}
         self._kickoff_cache: dict[tuple[int, Side, RobotKey], Pose] = {}
+        self._ready_cache: dict[tuple[int, Side], tuple[list[RobotKey], np.ndarray, np.ndarray]] = {}
         self._dt = spec.dt
         self._dec = spec.ball.deceleration * spec.dt
         self._acc = spec.body.max_accel * spec.dt
@@ -466,12 +467,20 @@ class Engine:
         (``GameState.settled_since``).
         """
         g, rs = wk.g, self.spec.referee
-        # (not cached: building these costs ~11 us a tick of READY, ~3 % of a match, issue 15)
-        poses = [self.kickoff_world_pose(g.half, g.kickoff, key) for key in keys]
-        place = np.array([(p.x, p.y) for p in poses], dtype=np.float64).reshape(len(keys), 2)
-        sides = [(self._attacks_positive(g, k.side), k.side is g.kickoff) for k in keys]
-        own = np.array([(1.0 if pos else -1.0, float(kicks)) for pos, kicks in sides], dtype=np.float64)
-        own = own.reshape(len(keys), 2)
+        ck = (g.half, g.kickoff)
+        hit = self._ready_cache.get(ck)
+        # Kept (issue 15, measured 2026-12-20): rebuilding these arrays costs ~11 us a tick of
+        # READY, ~3000 ticks a match whatever its length: ~20 % of an engine-only 60 s match
+        # (bench_engine's scripted teams), ~3 % of a 120 s mdp-aligned v dominant match.
+        if hit is not None and len(hit[0]) == len(keys) and all(map(operator.is_, hit[0], keys)):
+            place, own = hit[1], hit[2]
+        else:  # (keyed by the key objects' identity: hashing them every tick of READY costs)
+            poses = [self.kickoff_world_pose(g.half, g.kickoff, key) for key in keys]
+            place = np.array([(p.x, p.y) for p in poses], dtype=np.float64).reshape(len(keys), 2)
+            sides = [(self._attacks_positive(g, k.side), k.side is g.kickoff) for k in keys]
+            own = np.array([(1.0 if pos else -1.0, float(kicks)) for pos, kicks in sides], dtype=np.float64)
+            own = own.reshape(len(keys), 2)
+            self._ready_cache[ck] = (list(keys), place, own)
         arrived, legal = ready_status(wk.rob, wk.out, place, own, self._ready_k)
         if arrived:
             return True
