@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from enum import IntEnum
 from functools import lru_cache
 
 import numpy as np
@@ -20,16 +19,7 @@ from soccermdp.domain.config import DecisionParams, FieldSpec
 from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point
 from soccermdp.domain.mdp import BallControlValue
-
-
-class Outcome(IntEnum):
-    """Where the ideal kick ends."""
-
-    FIELD = 0
-    GOAL_FOR = 1
-    GOAL_AGAINST = -1
-    OUT = 2
-
+from soccermdp.domain.outcome import Outcome as Outcome  # re-exported: positioning reads it here
 
 _OUTCOMES = {o.value: o for o in Outcome}  # a dict lookup: Outcome(v) is ten times slower
 
@@ -108,20 +98,6 @@ def kick_set(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
     angles.setflags(write=False)
     dists.setflags(write=False)
     return angles, dists
-
-
-_last_set: tuple[DecisionParams, tuple[np.ndarray, np.ndarray]] | None = None
-
-
-def kick_set_of(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`kick_set`, remembering the last params object (hashing it costs more than the rest)."""
-    global _last_set
-    last = _last_set
-    if last is not None and last[0] is params:
-        return last[1]
-    out = kick_set(params)
-    _last_set = (params, out)
-    return out
 
 
 def aligned(
@@ -208,7 +184,7 @@ def evaluate_kicks(
     the robots that can block (default: every robot on the field of that team).
     """
     z = clamp_ball(field, ball)
-    angles, dists = kick_set_of(params)
+    angles, dists = kick_set(params)
     g = value.grid
     hl, hw, hg = 0.5 * field.length, 0.5 * field.width, 0.5 * field.goal_width
     v0, v1 = value.own, value.opp

@@ -22,8 +22,9 @@ the returned state).  The match runner uses it between decisions.
 
 The per-tick arithmetic (walking noise, ball friction, the walking
 controller; READY's end conditions) is compiled
-(:mod:`~soccermdp.domain.sim.tick_kernel`, bit-identical to the Python
-formulas it replaced); kicks, the referee's decisions and events stay here.
+(:mod:`~soccermdp.domain.sim.tick_kernel`, bit-identical to the plain Python
+formulas ``tests/domain/sim/test_tick_kernel.py`` holds it to); kicks, the
+referee's decisions and events stay here.
 """
 
 from __future__ import annotations
@@ -180,7 +181,7 @@ class Engine:
         #: ready_status's constants (see its docstring; inside: FieldSpec.contains with margin -radius).
         inside = (f.half_length + -spec.body.radius, f.half_width + -spec.body.radius)
         still = (rs.still_speed, rs.still_turn)
-        field = (f.half_length, f.half_width, rs.centre_circle_radius)
+        field = (f.half_length, f.half_width, f.centre_circle_radius)
         self._ready_k = np.array([rs.arrive_tolerance, *still, *inside, *field])
         self._stuck_r2 = rs.stuck_radius**2
         self._stuck_t = rs.stuck_time - _EPS
@@ -468,6 +469,9 @@ class Engine:
         g, rs = wk.g, self.spec.referee
         ck = (g.half, g.kickoff)
         hit = self._ready_cache.get(ck)
+        # Kept (issue 15, measured 2026-12-20): rebuilding these arrays costs ~11 us a tick of
+        # READY, ~3000 ticks a match whatever its length: ~20 % of an engine-only 60 s match
+        # (bench_engine's scripted teams), ~3 % of a 120 s mdp-aligned v dominant match.
         if hit is not None and len(hit[0]) == len(keys) and all(map(operator.is_, hit[0], keys)):
             place, own = hit[1], hit[2]
         else:  # (keyed by the key objects' identity: hashing them every tick of READY costs)

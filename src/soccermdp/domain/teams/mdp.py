@@ -35,6 +35,7 @@ from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.kicking import clamp_ball
 from soccermdp.domain.roles import Role
 from soccermdp.domain.sim.types import (
+    GOALIE_NUMBER,
     Annotation,
     BodySpec,
     KickCandidate,
@@ -48,7 +49,7 @@ from soccermdp.domain.situation import RobotState, Situation, bad_heading, check
 from soccermdp.domain.skills.goalie import keep_goal, should_clear
 from soccermdp.domain.skills.goto import go_to
 from soccermdp.domain.skills.kick import approach_and_kick
-from soccermdp.domain.teams.base import GOALIE_NUMBER, TeamBrain, is_goalie
+from soccermdp.domain.teams.base import TeamBrain, is_goalie
 from soccermdp.domain.teams.bhuman import goalie_pose
 from soccermdp.domain.teams.priority import formation_target
 from soccermdp.domain.teams.striker import shoot
@@ -266,7 +267,7 @@ def _candidates(d: Decision) -> KickCandidates:
 
 
 def make_mdp(number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None) -> MdpBrain:
-    return MdpBrain(number, preset, rng, body or BodySpec())
+    return MdpBrain(number, preset, rng, body or preset.body)
 
 
 def mdp_variant(
@@ -282,7 +283,7 @@ def mdp_variant(
         p = preset
         if decision:
             p = replace(preset, decision=replace(preset.decision, **decision))  # type: ignore[arg-type]
-        brain = MdpBrain(number, p, rng, body or BodySpec())
+        brain = MdpBrain(number, p, rng, body or p.body)
         brain.variant = variant
         if variant.learned:
             from soccermdp.domain.learning.default import default_model
