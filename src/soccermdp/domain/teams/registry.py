@@ -17,6 +17,7 @@ from soccermdp.domain.teams.helios import make_helios
 from soccermdp.domain.teams.mdp import MdpVariant, make_mdp, mdp_variant
 from soccermdp.domain.teams.pressing import make_pressing
 from soccermdp.domain.teams.priority import make_priority
+from soccermdp.domain.teams.runswift import make_runswift
 from soccermdp.domain.teams.villa import make_villa
 from soccermdp.domain.teams.voronoi import make_voronoi
 from soccermdp.errors import InputError
@@ -189,6 +190,14 @@ _TEAMS: tuple[TeamSpec, ...] = (
         "held-out pool: a formation of offsets round the ball, roles assigned greedily by distance,"
         " the nearest robot (goalie too) kicks at the goal (UT Austin Villa 3D base code)",
         make_villa,
+    ),
+    # the second held-out pool (docs/evaluation-plan.md, session 6): never played against MDP teams
+    # while those are being changed
+    TeamSpec(
+        "runswift",
+        "held-out pool 2: rUNSWift's supporter / defender / upfielder positions by a minimax role"
+        " assignment, a ball player that dribbles unless a shot is free, a goalie on its line (2022, 2025)",
+        make_runswift,
     ),
 )
 
