@@ -15,8 +15,10 @@ from soccermdp.domain.teams.compact import make_compact
 from soccermdp.domain.teams.dominant import make_dominant
 from soccermdp.domain.teams.helios import make_helios
 from soccermdp.domain.teams.mdp import MdpVariant, make_mdp, mdp_variant
+from soccermdp.domain.teams.naodevils import make_naodevils
 from soccermdp.domain.teams.pressing import make_pressing
 from soccermdp.domain.teams.priority import make_priority
+from soccermdp.domain.teams.robojackets import make_robojackets
 from soccermdp.domain.teams.runswift import make_runswift
 from soccermdp.domain.teams.villa import make_villa
 from soccermdp.domain.teams.voronoi import make_voronoi
@@ -198,6 +200,18 @@ _TEAMS: tuple[TeamSpec, ...] = (
         "held-out pool 2: rUNSWift's supporter / defender / upfielder positions by a minimax role"
         " assignment, a ball player that dribbles unless a shot is free, a goalie on its line (2022, 2025)",
         make_runswift,
+    ),
+    TeamSpec(
+        "naodevils",
+        "held-out pool 2: Nao Devils' role sets (defensive / offensive by the ball's direction), wings ahead"
+        " of the ball, a single defender, a heat-map kick choice, a goal-line keeper (code release 2024)",
+        make_naodevils,
+    ),
+    TeamSpec(
+        "robojackets",
+        "held-out pool 2: RoboJackets' SSL defence (a wall on an arc, goal-side man-marking), a striker"
+        " shooting through the widest window or passing to an open mate (robocup-software)",
+        make_robojackets,
     ),
 )
 
