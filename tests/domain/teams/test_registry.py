@@ -15,6 +15,8 @@ from tests.domain.skills.kinematic import perception
 NAMES = ["mdp", "chaser", "priority", "voronoi", "dominant"]
 #: The opponent pool (docs/teams.md): development pool first, then the held-out pool.
 POOL = ["pressing", "compact", "bhuman", "helios", "utaustinvilla"]
+#: The second held-out pool (docs/evaluation-plan.md, session 6).
+POOL2 = ["runswift", "naodevils", "robojackets"]
 OWN = [(1, Pose(-2.7, 0.0, 0.0)), (2, Pose(-0.4, 0.3, 0.2)), (3, Pose(-1.2, -1.0, 0.5))]
 OPP = [(1, Pose(2.7, 0.0, 3.1)), (2, Pose(0.9, -0.2, 3.0)), (3, Pose(1.5, 1.1, -3.0))]
 
@@ -23,7 +25,7 @@ def test_lists_the_five_teams_then_the_improvements_then_the_ablations_then_the_
     assert [t.name for t in list_teams()] == [
         *NAMES, "mdp-robust", "mdp-blocking", "mdp-committed", "mdp-aligned", "mdp-closeblock",
         "mdp-support", "mdp-learned", "mdp-learned-shots", "mdp-formation", "mdp-noopp", "mdp-chaserkick",
-        *POOL,
+        *POOL, *POOL2,
     ]
     for t in list_teams():
         assert get_team(t.name) is t
@@ -58,7 +60,7 @@ def _inputs(number: int, t: int) -> object:
     return perception(me, ball, mates, OPP, number=number, phase=phase, time=0.1 * t)
 
 
-@pytest.mark.parametrize("name", NAMES + POOL)
+@pytest.mark.parametrize("name", NAMES + POOL + POOL2)
 def test_brains_think_deterministically(name: str) -> None:
     team = get_team(name)
     preset = PRESETS["spl2009"]
