@@ -24,8 +24,11 @@ from soccermdp.domain.teams.naodevils import (
     role_position,
     role_selection,
     score_kicks,
+    target_scores,
 )
+from soccermdp.domain.teams.passing import path_free
 from tests.domain.skills.kinematic import perception
+from tests.strategies import spots
 
 FIELDS = [PRESETS[n].field for n in ("spl2009", "spl2020", "spl2023")]
 
@@ -94,15 +97,37 @@ def test_kick_choice_shoots_into_an_open_goal_and_never_into_its_own() -> None:
     preset = PRESETS["spl2009"]
     angles, dists = kick_set(preset.decision)
     a, d = np.asarray(angles), np.asarray(dists)
-    me = Point(1.4, 0.0)
-    c = score_kicks(preset.field, a, d, Point(1.6, 0.1), me, np.zeros((0, 2)), np.array([[2.9, 0.5]]))
+    c = score_kicks(preset.field, a, d, Point(1.6, 0.1), np.zeros((0, 2)), np.array([[2.9, 0.5]]))
     assert c.mode == "shoot"
     # the ball just in front of our goal: the best kick goes away from it, the worst kicks into it
-    c = score_kicks(preset.field, a, d, Point(-2.5, 0.0), Point(-2.7, 0.0), np.array([[-1.0, 1.0]]),
-                    np.array([[-1.5, 0.0]]))
+    c = score_kicks(preset.field, a, d, Point(-2.5, 0.0), np.array([[-1.0, 1.0]]), np.array([[-1.5, 0.0]]))
     assert math.cos(c.direction) > 0.0
     worst = int(np.argmin(c.scores))
     assert c.targets[worst, 0] < -2.5
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.sampled_from(FIELDS), st.data(), spots(4.5, 3.0, 0, 6), spots(4.5, 3.0, 0, 7))
+def test_compiled_kick_scores_match_the_numpy_reference(
+    field: FieldSpec, data: st.DataObject, mates: list[tuple[float, float]], opps: list[tuple[float, float]]
+) -> None:
+    hx, hy = field.half_length, field.half_width
+    ball = Point(*data.draw(st.tuples(st.floats(-hx, hx), st.floats(-hy, hy))))
+    m = np.array(mates, dtype=np.float64).reshape(-1, 2)
+    o = np.array(opps, dtype=np.float64).reshape(-1, 2)
+    angles = np.arange(60) * (2 * math.pi / 60)
+    dists = np.asarray(PRESETS["spl2020"].decision.kicks[1:])
+    got = score_kicks(field, angles, dists, ball, m, o)
+    a, dist = np.repeat(angles, dists.shape[0]), np.tile(dists, 60)
+    score, targets, goal = target_scores(field, a, dist, ball, m, o)
+    grid = score.reshape(60, -1)
+    cone = ((np.roll(grid, 1, axis=0) + 2 * grid + np.roll(grid, -1, axis=0)) / 4).ravel()
+    free = path_free(ball.x, ball.y, targets, o)
+    ref = free * cone + (1 - free) * (DEFAULT_NAODEVILS.opponents_heat + DEFAULT_NAODEVILS.opponents_to_goal_heat)
+    assert np.allclose(got.scores, ref, rtol=1e-9, atol=1e-9)
+    assert np.allclose(got.targets, targets)
+    assert got.scores[got.index] == got.scores.max()
+    assert (got.mode == "shoot") == bool(goal[got.index])
 
 
 def _moving(p: Perception, vx: float) -> Perception:

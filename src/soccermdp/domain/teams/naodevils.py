@@ -60,6 +60,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from scipy.optimize import linear_sum_assignment
 
 from soccermdp.domain.config import FieldSpec, Preset
@@ -72,7 +73,7 @@ from soccermdp.domain.skills.goto import go_to
 from soccermdp.domain.skills.kick import approach_and_kick
 from soccermdp.domain.teams.aim import Commitment
 from soccermdp.domain.teams.base import TeamBrain, is_goalie
-from soccermdp.domain.teams.passing import FloatArray, path_free
+from soccermdp.domain.teams.passing import BLOCK_BASE, SOFTNESS, SPEED_RATIO, FloatArray
 from soccermdp.domain.teams.squad import face_ball_at, field_players, mates_xy, on_field, opponents_xy
 from soccermdp.domain.teams.striker import ideal_target
 
@@ -131,9 +132,11 @@ class NaoDevilsParams:
     teammates_to_goal_heat: float = 2.0
     opponents_heat: float = -1.0
     opponents_to_goal_heat: float = -1.0
-    #: Kick in the goal direction beats the others by this much per metre of progress (none: 0).
     #: Distance (m, their 4000) within which a robot is placed to kick on from a cell.
     to_goal_reach: float = 4.0
+    #: Directions the kicker considers (the preset's 24 are too coarse for a goal mouth; the cone
+    #: averages neighbours, so a step should be about a kick's direction sigma).
+    directions: int = 60
 
 
 DEFAULT_NAODEVILS = NaoDevilsParams()
@@ -233,6 +236,12 @@ def time_to_ball(poses: FloatArray, ball: Point, field: FieldSpec, params: NaoDe
     return out
 
 
+def _abs_wrap(x: FloatArray) -> FloatArray:
+    """|x| wrapped into [0, pi]."""
+    out: FloatArray = np.abs(np.mod(x + math.pi, 2.0 * math.pi) - math.pi)
+    return out
+
+
 def goals_heat(field: FieldSpec, pts: FloatArray) -> FloatArray:
     """``PositionInfoUtils::getGoalsHeat`` for each point: in [0, 1], higher nearer their goal."""
     sx, _ = scales(field)
@@ -241,7 +250,7 @@ def goals_heat(field: FieldSpec, pts: FloatArray) -> FloatArray:
     own = 1.0 - np.minimum(np.hypot(pts[:, 0] + hx, pts[:, 1]), to_own_max) / to_own_max
     a_left = np.arctan2(hg - pts[:, 1], hx - pts[:, 0])
     a_right = np.arctan2(-hg - pts[:, 1], hx - pts[:, 0])
-    opening = np.abs(np.angle(np.exp(1j * (a_left - a_right))))
+    opening = _abs_wrap(a_left - a_right)
     opp = np.clip(opening / math.radians(60.0), 0.0, 1.0)
     opp = np.where(pts[:, 0] < 1.0 * sx, 0.0, opp)
     border = 1.0 - np.clip((hx - pts[:, 0]) / (2.0 * hx), 0.0, 1.0)
@@ -260,11 +269,13 @@ def robot_heat(
     dy = pts[:, 1][:, None] - robots[:, 1][None, :]
     d = np.hypot(dx, dy)
     diag = math.hypot(field.length, field.width)
-    near = 1.0 - np.minimum(d.min(axis=1), diag) / diag
-    to_goal = np.arctan2(goal.y - pts[:, 1], goal.x - pts[:, 0])[:, None]
-    approach = np.arctan2(dy, dx)
-    diff = np.abs(np.angle(np.exp(1j * (to_goal - approach))))
-    angle_mult = np.sqrt(np.maximum(0.0, 1.0 - diff / math.pi))
+    near = (1.0 - np.minimum(d.min(axis=1), diag) / diag) ** 2
+    gx, gy = goal.x - pts[:, 0], goal.y - pts[:, 1]
+    g = np.maximum(np.hypot(gx, gy), 1e-9)
+    # the angle between the cell's direction to the goal and the robot's approach to the cell
+    cos = (gx[:, None] * dx + gy[:, None] * dy) / (g[:, None] * np.maximum(d, 1e-9))
+    diff = np.arccos(np.clip(cos, -1.0, 1.0))
+    angle_mult = np.sqrt(1.0 - diff / math.pi)
     dist_mult = np.maximum(0.0, 1.0 - d / reach) ** 1.55
     out: FloatArray = (angle_mult * dist_mult).max(axis=1)
     return near, out
@@ -283,20 +294,16 @@ class KickScores:
     scores: FloatArray
 
 
-def score_kicks(
+def target_scores(
     field: FieldSpec,
-    angles: FloatArray,
-    dists: FloatArray,
+    a: FloatArray,
+    dist: FloatArray,
     ball: Point,
-    me: Point,
     mates: FloatArray,
     opponents: FloatArray,
     params: NaoDevilsParams = DEFAULT_NAODEVILS,
-) -> KickScores:
-    """The recommended kick (see the module docstring); kicks are angle-major: k = i_angle * n_dist + i_dist."""
-    na, nd = angles.shape[0], dists.shape[0]
-    a = np.repeat(angles, nd)
-    dist = np.tile(dists, na)
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """(target score, targets (k, 2), into their goal) of kicks in directions ``a`` over ``dist``."""
     ux, uy = np.cos(a), np.sin(a)
     t = np.column_stack((ball.x + dist * ux, ball.y + dist * uy))
     hx, hy, hg = field.half_length, field.half_width, 0.5 * field.goal_width
@@ -313,7 +320,8 @@ def score_kicks(
     ball_heat = float(goals_heat(field, np.array([[ball.x, ball.y]]))[0])
     theirs, ours = Point(hx, 0.0), Point(-hx, 0.0)
     reach = params.to_goal_reach * sx
-    self_near, self_goal = robot_heat(field, t, np.array([[me.x, me.y]]), theirs, reach)
+    # the kicker's heat is taken from the ball: where it stands when it kicks (getSelfPose)
+    self_near, self_goal = robot_heat(field, t, np.array([[ball.x, ball.y]]), theirs, reach)
     _, team_goal = robot_heat(field, t, mates, theirs, reach)
     opp_near, opp_goal = robot_heat(field, t, opponents, ours, reach)
     self_score = params.self_heat * self_near + params.self_to_goal_heat * self_goal
@@ -325,17 +333,152 @@ def score_kicks(
         + params.opponents_to_goal_heat * opp_goal
         + np.where(heat >= ball_heat, params.into_direction_of_goals, 0.0)
     )
-    target_score = np.where(
+    score = np.where(
         goal, params.into_goal, np.where(own_goal, params.into_own_goal, np.where(inside, position, params.outside))
     )
-    # the probability cone: each direction averaged with its neighbours, weights 1-2-1
-    grid = target_score.reshape(na, nd)
-    cone = (np.roll(grid, 1, axis=0) + 2.0 * grid + np.roll(grid, -1, axis=0)) / 4.0
-    success = path_free(ball.x, ball.y, t, opponents)
+    return score, t, goal
+
+
+_WEIGHT_NAMES = (
+    "into_goal", "into_own_goal", "outside", "goals_heat", "into_direction_of_goals", "self_heat",
+    "self_to_goal_heat", "teammates_to_goal_heat", "opponents_heat", "opponents_to_goal_heat",
+)
+
+
+@njit(cache=True)
+def _heat_at(
+    px: float, py: float, rx: np.ndarray, ry: np.ndarray, gx: float, gy: float, reach: float, diag: float
+) -> tuple[float, float]:
+    """:func:`robot_heat` at one point, the same arithmetic."""
+    n = rx.shape[0]
+    if n == 0:
+        return 0.5, 0.5
+    dmin = math.inf
+    best = 0.0
+    tx, ty = gx - px, gy - py
+    tn = max(math.sqrt(tx * tx + ty * ty), 1e-9)
+    for j in range(n):
+        dx, dy = px - rx[j], py - ry[j]
+        d = math.sqrt(dx * dx + dy * dy)
+        dmin = min(dmin, d)
+        cos = (tx * dx + ty * dy) / (tn * max(d, 1e-9))
+        cos = min(max(cos, -1.0), 1.0)
+        angle_mult = math.sqrt(1.0 - math.acos(cos) / math.pi)
+        dist_mult = max(0.0, 1.0 - d / reach) ** 1.55
+        best = max(best, angle_mult * dist_mult)
+    near = 1.0 - min(dmin, diag) / diag
+    return near * near, best
+
+
+@njit(cache=True)
+def _goals_heat_at(px: float, py: float, hx: float, hg: float, sx: float) -> float:
+    """:func:`goals_heat` at one point, the same arithmetic."""
+    to_own_max = 0.5 * hx
+    own = 1.0 - min(math.sqrt((px + hx) ** 2 + py * py), to_own_max) / to_own_max
+    a = math.atan2(hg - py, hx - px) - math.atan2(-hg - py, hx - px)
+    opening = abs(((a + math.pi) % (2.0 * math.pi)) - math.pi)
+    opp = min(max(opening / math.radians(60.0), 0.0), 1.0)
+    if px < 1.0 * sx:
+        opp = 0.0
+    border = 1.0 - min(max((hx - px) / (2.0 * hx), 0.0), 1.0)
+    return (0.2 - 0.2 * own) + 0.6 * border + 0.2 * opp
+
+
+@njit(cache=True)
+def _kernel(
+    a: np.ndarray, dist: np.ndarray, bx: float, by: float, mates: np.ndarray, opps: np.ndarray,
+    hx: float, hy: float, hg: float, sx: float, reach: float, w: np.ndarray,
+    block_base: float, speed_ratio: float, softness: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(target score, P(path free), targets, into their goal) of every kick: target_scores + path_free."""
+    k = a.shape[0]
+    score = np.empty(k)
+    free = np.ones(k)
+    targets = np.empty((k, 2))
+    goal = np.zeros(k, dtype=np.bool_)
+    diag = math.sqrt((2.0 * hx) ** 2 + (2.0 * hy) ** 2)
+    ball_heat = _goals_heat_at(bx, by, hx, hg, sx)
+    selfx = np.array([bx])
+    selfy = np.array([by])
+    mx, my = mates[:, 0].copy(), mates[:, 1].copy()
+    ox, oy = opps[:, 0].copy(), opps[:, 1].copy()
+    for i in range(k):
+        ux, uy = math.cos(a[i]), math.sin(a[i])
+        tx, ty = bx + dist[i] * ux, by + dist[i] * uy
+        targets[i, 0], targets[i, 1] = tx, ty
+        into, own = False, False
+        if ux > 1e-12:
+            t = (hx - bx) / ux
+            into = t <= dist[i] and abs(by + t * uy) <= hg
+        if ux < -1e-12:
+            t = (-hx - bx) / ux
+            own = t <= dist[i] and abs(by + t * uy) <= hg
+        goal[i] = into
+        if into:
+            score[i] = w[0]
+        elif own:
+            score[i] = w[1]
+        elif abs(tx) > hx or abs(ty) > hy:
+            score[i] = w[2]
+        else:
+            heat = _goals_heat_at(tx, ty, hx, hg, sx)
+            s_near, s_goal = _heat_at(tx, ty, selfx, selfy, hx, 0.0, reach, diag)
+            _, m_goal = _heat_at(tx, ty, mx, my, hx, 0.0, reach, diag)
+            o_near, o_goal = _heat_at(tx, ty, ox, oy, -hx, 0.0, reach, diag)
+            pos = w[3] * heat + max(w[5] * s_near + w[6] * s_goal, w[7] * m_goal)
+            pos += w[8] * o_near + w[9] * o_goal
+            if heat >= ball_heat:
+                pos += w[4]
+            score[i] = pos
+        # passing.path_free for this roll
+        length = dist[i]
+        p = 1.0
+        for j in range(ox.shape[0]):
+            ex, ey = ox[j] - bx, oy[j] - by
+            s = min(max(ex * ux + ey * uy, 0.0), length)
+            px, py = ex - s * ux, ey - s * uy
+            d = math.sqrt(px * px + py * py)
+            z = min(max((d - (block_base + speed_ratio * s)) / softness, -50.0), 50.0)
+            p *= 1.0 / (1.0 + math.exp(-z))
+        free[i] = p
+    return score, free, targets, goal
+
+
+def score_kicks(
+    field: FieldSpec,
+    angles: FloatArray,
+    dists: FloatArray,
+    ball: Point,
+    mates: FloatArray,
+    opponents: FloatArray,
+    params: NaoDevilsParams = DEFAULT_NAODEVILS,
+) -> KickScores:
+    """The recommended kick (see the module docstring); kicks are angle-major: k = i_angle * n_dist + i_dist.
+
+    Compiled (:func:`_kernel`); :func:`target_scores` and ``passing.path_free`` are the numpy
+    reference it is tested against.
+    """
+    na, nd = angles.shape[0], dists.shape[0]
+    a = np.repeat(angles, nd)
+    dist = np.tile(dists, na)
+    sx, _ = scales(field)
+    w = np.array([getattr(params, n) for n in _WEIGHT_NAMES], dtype=np.float64)
+    score, success, t, goal = _kernel(
+        a, dist, ball.x, ball.y, np.ascontiguousarray(mates, dtype=np.float64).reshape(-1, 2),
+        np.ascontiguousarray(opponents, dtype=np.float64).reshape(-1, 2), field.half_length,
+        field.half_width, 0.5 * field.goal_width, sx, params.to_goal_reach * sx, w,
+        BLOCK_BASE, SPEED_RATIO, SOFTNESS,
+    )
+    # the probability cone: each kick's target score averaged with those of the neighbouring
+    # directions, weights 1-2-1 (ScoreFunctions::scoreSelectableShot); with the default 60
+    # directions a step is 6 degrees, about one sigma of a realistic kick
+    grid = score.reshape(na, nd)
+    cone = ((np.roll(grid, 1, axis=0) + 2.0 * grid + np.roll(grid, -1, axis=0)) / 4.0).ravel()
+    # P(success): the roll is not intercepted (ours; the release rates a kick's precision cone)
     no_success = params.opponents_heat + params.opponents_to_goal_heat
-    executable = success * cone.ravel() + (1.0 - success) * no_success
+    executable = success * cone + (1.0 - success) * no_success
     k = int(np.argmax(executable))
-    mode = "shoot" if goal[k] else ("dribble" if dist[k] <= dists.min() + 1e-9 else "kick")
+    mode = "shoot" if goal[k] else "kick"
     return KickScores(k, float(a[k]), float(dist[k]), float(executable[k]), mode, t, executable)
 
 
@@ -347,9 +490,12 @@ class NaoDevilsBrain(TeamBrain):
         self.commitment: Commitment[KickScores] = Commitment()
         #: TacticProvider's defensiveBehavior: after the ball last moved towards our half.
         self.defensive = False
-        angles, dists = kick_set(preset.decision)
-        self.angles: FloatArray = np.asarray(angles, dtype=np.float64)
-        self.dists: FloatArray = np.asarray(dists, dtype=np.float64)
+        _, dists = kick_set(preset.decision)
+        n = self.params.directions
+        self.angles: FloatArray = np.arange(n, dtype=np.float64) * (2.0 * math.pi / n)
+        # recommendedKickProvider.cfg's kickNames are three real kicks, no dribble: the preset's
+        # kicks without the shortest
+        self.dists: FloatArray = np.asarray(dists, dtype=np.float64)[1:] if len(dists) > 1 else np.asarray(dists)
 
     def play(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
         b = clamp_ball(self.field, ball)
@@ -394,8 +540,8 @@ class NaoDevilsBrain(TeamBrain):
 
     def chase(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
         c = score_kicks(
-            self.field, self.angles, self.dists, ball, perception.me.pose.point,
-            mates_xy(perception), opponents_xy(perception), self.params,
+            self.field, self.angles, self.dists, ball, mates_xy(perception), opponents_xy(perception),
+            self.params,
         )
         c = self.commitment.keep(perception.me.pose.point, ball, c, c.mode == "shoot")
         cmd = approach_and_kick(perception, self.body, ball, c.direction, c.distance)
