@@ -56,7 +56,8 @@ def test_role_spots_are_on_the_field_and_the_defender_guards_the_short_angle(
     for roles in (*OFFENSIVE, *DEFENSIVE):
         for r in roles:
             p = role_position(r, field, ball, defensive)
-            assert abs(p.x) <= hx and abs(p.y) <= hy
+            assert abs(p.x) <= hx
+            assert abs(p.y) <= hy
     d = role_position("defenderSingle", field, ball, defensive)
     pen = own_penalty_area(field)
     assert d.x < pen.front  # a sweeper in front of our goal
@@ -71,7 +72,9 @@ def test_role_spots_are_on_the_field_and_the_defender_guards_the_short_angle(
 
 @settings(max_examples=200, deadline=None)
 @given(st.sampled_from(FIELDS), st.data())
-def test_keeper_stays_on_its_line_between_the_posts_on_the_ball_side(field: FieldSpec, data: st.DataObject) -> None:
+def test_keeper_stays_on_its_line_between_the_posts_on_the_ball_side(
+    field: FieldSpec, data: st.DataObject
+) -> None:
     hx, hy, hg = field.half_length, field.half_width, field.goal_width / 2
     ball = Point(*data.draw(st.tuples(st.floats(-hx, hx), st.floats(-hy, hy))))
     pose = keeper_position(field, ball)
@@ -90,13 +93,14 @@ def test_goals_heat_rises_towards_their_goal() -> None:
     xs = np.linspace(-4.4, 4.4, 30)
     heat = goals_heat(field, np.column_stack((xs, np.zeros_like(xs))))
     assert np.all(np.diff(heat) >= -1e-12)
-    assert 0.0 <= heat.min() and heat.max() <= 1.0
+    assert heat.min() >= 0.0
+    assert heat.max() <= 1.0
 
 
 def test_kick_choice_shoots_into_an_open_goal_and_never_into_its_own() -> None:
     preset = PRESETS["spl2009"]
     angles, dists = kick_set(preset.decision)
-    a, d = np.asarray(angles), np.asarray(dists)
+    a, d = np.asarray(angles, dtype=np.float64), np.asarray(dists, dtype=np.float64)
     c = score_kicks(preset.field, a, d, Point(1.6, 0.1), np.zeros((0, 2)), np.array([[2.9, 0.5]]))
     assert c.mode == "shoot"
     # the ball just in front of our goal: the best kick goes away from it, the worst kicks into it
@@ -115,15 +119,17 @@ def test_compiled_kick_scores_match_the_numpy_reference(
     ball = Point(*data.draw(st.tuples(st.floats(-hx, hx), st.floats(-hy, hy))))
     m = np.array(mates, dtype=np.float64).reshape(-1, 2)
     o = np.array(opps, dtype=np.float64).reshape(-1, 2)
-    angles = np.arange(60) * (2 * math.pi / 60)
-    dists = np.asarray(PRESETS["spl2020"].decision.kicks[1:])
+    angles = np.arange(60, dtype=np.float64) * (2 * math.pi / 60)
+    dists = np.asarray(PRESETS["spl2020"].decision.kicks[1:], dtype=np.float64)
     got = score_kicks(field, angles, dists, ball, m, o)
     a, dist = np.repeat(angles, dists.shape[0]), np.tile(dists, 60)
     score, targets, goal = target_scores(field, a, dist, ball, m, o)
     grid = score.reshape(60, -1)
     cone = ((np.roll(grid, 1, axis=0) + 2 * grid + np.roll(grid, -1, axis=0)) / 4).ravel()
     free = path_free(ball.x, ball.y, targets, o)
-    ref = free * cone + (1 - free) * (DEFAULT_NAODEVILS.opponents_heat + DEFAULT_NAODEVILS.opponents_to_goal_heat)
+    ref = free * cone + (1 - free) * (
+        DEFAULT_NAODEVILS.opponents_heat + DEFAULT_NAODEVILS.opponents_to_goal_heat
+    )
     assert np.allclose(got.scores, ref, rtol=1e-9, atol=1e-9)
     assert np.allclose(got.targets, targets)
     assert got.scores[got.index] == got.scores.max()
@@ -155,7 +161,8 @@ def test_keeper_chases_only_in_its_penalty_area_when_nearest() -> None:
     brain = make_naodevils(1, preset, np.random.default_rng(0))
     me = Pose(-2.8, 0.0)
     _, ann = brain.think(perception(me, Point(-2.5, 0.3), [(2, Pose(0.0, 0.0))], number=1))
-    assert ann.role == "G" and ann.mode == "clear"
+    assert ann.role == "G"
+    assert ann.mode == "clear"
     _, ann = brain.think(perception(me, Point(-2.5, 0.3), [(2, Pose(-2.6, 0.35))], number=1))
     assert ann.mode == "keeper"  # a team-mate is nearer
     _, ann = brain.think(perception(me, Point(-1.5, 0.3), [(2, Pose(0.0, 0.0))], number=1))

@@ -1,4 +1,4 @@
-"""The robojackets team: shot windows, the wall, goal-side marking, the striker's choice, the goalie's block."""
+"""The robojackets team: shot windows, the wall, goal-side marking, the striker, the goalie's block."""
 
 from __future__ import annotations
 
@@ -32,7 +32,9 @@ FIELDS = [PRESETS[n].field for n in ("spl2009", "spl2020", "spl2023")]
 R = 0.12
 
 
-def ref_window(ball: tuple[float, float], point: tuple[float, float], robots: list[tuple[float, float]]) -> float:
+def ref_window(
+    ball: tuple[float, float], point: tuple[float, float], robots: list[tuple[float, float]]
+) -> float:
     """``distance_from_their_robots`` written out robot by robot."""
     vx, vy = point[0] - ball[0], point[1] - ball[1]
     best = -0.5
@@ -53,7 +55,9 @@ def ref_window(ball: tuple[float, float], point: tuple[float, float], robots: li
 
 @settings(max_examples=150, deadline=None)
 @given(st.data(), spots(3.0, 2.0, 0, 5))
-def test_shot_windows_match_the_robot_by_robot_reference(data: st.DataObject, robots: list[tuple[float, float]]) -> None:
+def test_shot_windows_match_the_robot_by_robot_reference(
+    data: st.DataObject, robots: list[tuple[float, float]]
+) -> None:
     field = PRESETS["spl2009"].field
     ball = data.draw(st.tuples(st.floats(-2.5, 2.5), st.floats(-1.8, 1.8)))
     pts, window = shot_windows(field, Point(*ball), np.array(robots).reshape(-1, 2), R)
@@ -74,7 +78,9 @@ def test_best_shot_goes_past_the_goalie() -> None:
 
 @settings(max_examples=200, deadline=None)
 @given(st.sampled_from(FIELDS), st.integers(1, 3), st.data())
-def test_wall_stands_goal_side_on_an_arc_centred_on_the_ball(field: FieldSpec, n: int, data: st.DataObject) -> None:
+def test_wall_stands_goal_side_on_an_arc_centred_on_the_ball(
+    field: FieldSpec, n: int, data: st.DataObject
+) -> None:
     hx, hy = field.half_length, field.half_width
     ball = Point(*data.draw(st.tuples(st.floats(-hx + 1.0, hx), st.floats(-hy + 0.5, hy - 0.5))))
     slots = wall_slots(field, ball, n, R)
@@ -103,7 +109,9 @@ def test_markers_stand_goal_side_of_distinct_opponents(
     got = mark_targets(field, ball, o, k, 5 * R)
     assert len(got) == min(k, len(opps) - 1)
     on_ball = min(range(len(opps)), key=lambda i: (math.dist(opps[i], (ball.x, ball.y)), i))
-    rest = sorted((i for i in range(len(opps)) if i != on_ball), key=lambda i: (math.dist(opps[i], (-3.0, 0.0)), i))
+    rest = sorted(
+        (i for i in range(len(opps)) if i != on_ball), key=lambda i: (math.dist(opps[i], (-3.0, 0.0)), i)
+    )
     for i, p in zip(rest, got, strict=False):
         ox, oy = opps[i]
         assert math.hypot(p.x + 3.0, p.y) <= math.hypot(ox + 3.0, oy) + 1e-9  # nearer our goal than it
@@ -159,18 +167,32 @@ def test_goalie_blocks_a_shot_on_its_path_and_idles_otherwise() -> None:
 
 def test_field_players_take_distinct_jobs() -> None:
     preset = PRESETS["spl2023"]
-    own = {1: Pose(-4.2, 0.0), 2: Pose(-0.5, 0.0), 3: Pose(-2.0, 1.0), 4: Pose(-2.0, -1.0), 5: Pose(-1.0, 2.0),
-           6: Pose(-1.0, -2.0), 7: Pose(-3.0, 0.0)}
-    opp = [(1, Pose(4.2, 0.0, math.pi)), (2, Pose(0.0, 0.3, math.pi)), (3, Pose(-1.0, 1.5, math.pi)),
-           (4, Pose(-1.5, -1.5, math.pi)), (5, Pose(0.5, 2.0, math.pi)), (6, Pose(1.0, -2.0, math.pi))]
+    own = {
+        1: Pose(-4.2, 0.0),
+        2: Pose(-0.5, 0.0),
+        3: Pose(-2.0, 1.0),
+        4: Pose(-2.0, -1.0),
+        5: Pose(-1.0, 2.0),
+        6: Pose(-1.0, -2.0),
+        7: Pose(-3.0, 0.0),
+    }
+    opp = [
+        (1, Pose(4.2, 0.0, math.pi)),
+        (2, Pose(0.0, 0.3, math.pi)),
+        (3, Pose(-1.0, 1.5, math.pi)),
+        (4, Pose(-1.5, -1.5, math.pi)),
+        (5, Pose(0.5, 2.0, math.pi)),
+        (6, Pose(1.0, -2.0, math.pi)),
+    ]
     ball = Point(-0.3, 0.1)
-    targets = {}
+    targets: dict[int, tuple[str, Point]] = {}
     for n in range(3, 8):
         brain = make_robojackets(n, preset, np.random.default_rng(0))
         mates = [(m, p) for m, p in own.items() if m != n]
         _, ann = brain.think(perception(own[n], ball, mates, opp, number=n))
         assert ann.role == "P"
         assert ann.positioning_target is not None
+        assert ann.mode is not None
         targets[n] = (ann.mode, ann.positioning_target)
     assert sorted(m for m, _ in targets.values()) == ["mark", "mark", "mark", "wall", "wall"]
     pts = [p for _, p in targets.values()]

@@ -1,4 +1,4 @@
-"""The runswift team: minimax role assignment, role spots goal side, the goalie on its line, dribble or kick."""
+"""The runswift team: minimax role assignment, role spots goal side, the goalie's line, dribble or kick."""
 
 from __future__ import annotations
 
@@ -94,7 +94,7 @@ def test_upfielder_keeps_off_the_line_to_the_far_post() -> None:
     field = PRESETS["spl2020"].field
     ball = Point(0.0, 1.0)  # on the left: the right post's line, offset to its right
     c = Context(field, ball, 4.5, True)
-    (ux, uy), = upfielder_targets(c, np.array([[2.0, 0.0]]))
+    ((ux, uy),) = upfielder_targets(c, np.array([[2.0, 0.0]]))
     post = (4.5, -0.75)
     cross = (post[0] - ball.x) * (uy - ball.y) - (post[1] - ball.y) * (ux - ball.x)
     dist = abs(cross) / math.dist(post, (ball.x, ball.y))
@@ -111,7 +111,9 @@ def test_goalie_keeps_its_line_and_comes_out_with_hysteresis() -> None:
     for by in (-2.0, -0.3, 0.0, 0.4, 2.5):
         _, ann = brain.think(perception(me, Point(1.0, by), number=1))
         t = ann.positioning_target
-        assert ann.role == "G" and ann.mode == "guard" and t is not None
+        assert ann.role == "G"
+        assert ann.mode == "guard"
+        assert t is not None
         assert math.isclose(t.x, -f.half_length + DEFAULT_RUNSWIFT.goalie_line)
         assert abs(t.y) <= hg - DEFAULT_RUNSWIFT.goalie_post_margin + 1e-9
         assert t.y * by >= 0.0  # on the ball's side: between the ball and the goal
@@ -131,7 +133,8 @@ def test_ball_player_dribbles_far_out_and_kicks_when_the_goal_is_open() -> None:
     far = [(1, Pose(2.7, 0.0, math.pi)), (2, Pose(1.5, 1.5, math.pi))]
     brain = make_runswift(2, preset, np.random.default_rng(0))
     _, ann = brain.think(perception(own[2], Point(-1.4, 0.0), mates, far))
-    assert ann.role == "K" and ann.mode == "dribble"
+    assert ann.role == "K"
+    assert ann.mode == "dribble"
     assert ann.chosen_kick is not None
     assert math.isclose(ann.chosen_kick.target.distance_to(Point(-1.4, 0.0)), min(preset.decision.kicks))
     # close to their goal with the mouth free: a kick at it
@@ -150,11 +153,12 @@ def test_the_anticipators_take_distinct_roles() -> None:
     own = {1: Pose(-4.2, 0.0), 2: Pose(0.3, 0.0), 3: Pose(-1.5, 1.0), 4: Pose(-2.0, -1.0), 5: Pose(1.5, -1.0)}
     opp = [(1, Pose(4.2, 0.0, math.pi)), (2, Pose(1.0, 0.5, math.pi)), (3, Pose(2.0, -1.5, math.pi))]
     ball = Point(0.5, 0.2)
-    modes = {}
+    modes: dict[int, str] = {}
     for n in (3, 4, 5):
         brain = make_runswift(n, preset, np.random.default_rng(0))
         mates = [(m, p) for m, p in own.items() if m != n]
         _, ann = brain.think(perception(own[n], ball, mates, opp, number=n))
         assert ann.role == "P"
+        assert ann.mode is not None
         modes[n] = ann.mode
     assert sorted(modes.values()) == sorted(ROLES[:3])

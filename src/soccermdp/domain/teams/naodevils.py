@@ -334,14 +334,24 @@ def target_scores(
         + np.where(heat >= ball_heat, params.into_direction_of_goals, 0.0)
     )
     score = np.where(
-        goal, params.into_goal, np.where(own_goal, params.into_own_goal, np.where(inside, position, params.outside))
+        goal,
+        params.into_goal,
+        np.where(own_goal, params.into_own_goal, np.where(inside, position, params.outside)),
     )
     return score, t, goal
 
 
 _WEIGHT_NAMES = (
-    "into_goal", "into_own_goal", "outside", "goals_heat", "into_direction_of_goals", "self_heat",
-    "self_to_goal_heat", "teammates_to_goal_heat", "opponents_heat", "opponents_to_goal_heat",
+    "into_goal",
+    "into_own_goal",
+    "outside",
+    "goals_heat",
+    "into_direction_of_goals",
+    "self_heat",
+    "self_to_goal_heat",
+    "teammates_to_goal_heat",
+    "opponents_heat",
+    "opponents_to_goal_heat",
 )
 
 
@@ -386,9 +396,21 @@ def _goals_heat_at(px: float, py: float, hx: float, hg: float, sx: float) -> flo
 
 @njit(cache=True)
 def _kernel(
-    a: np.ndarray, dist: np.ndarray, bx: float, by: float, mates: np.ndarray, opps: np.ndarray,
-    hx: float, hy: float, hg: float, sx: float, reach: float, w: np.ndarray,
-    block_base: float, speed_ratio: float, softness: float,
+    a: np.ndarray,
+    dist: np.ndarray,
+    bx: float,
+    by: float,
+    mates: np.ndarray,
+    opps: np.ndarray,
+    hx: float,
+    hy: float,
+    hg: float,
+    sx: float,
+    reach: float,
+    w: np.ndarray,
+    block_base: float,
+    speed_ratio: float,
+    softness: float,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(target score, P(path free), targets, into their goal) of every kick: target_scores + path_free."""
     k = a.shape[0]
@@ -464,10 +486,21 @@ def score_kicks(
     sx, _ = scales(field)
     w = np.array([getattr(params, n) for n in _WEIGHT_NAMES], dtype=np.float64)
     score, success, t, goal = _kernel(
-        a, dist, ball.x, ball.y, np.ascontiguousarray(mates, dtype=np.float64).reshape(-1, 2),
-        np.ascontiguousarray(opponents, dtype=np.float64).reshape(-1, 2), field.half_length,
-        field.half_width, 0.5 * field.goal_width, sx, params.to_goal_reach * sx, w,
-        BLOCK_BASE, SPEED_RATIO, SOFTNESS,
+        a,
+        dist,
+        ball.x,
+        ball.y,
+        np.ascontiguousarray(mates, dtype=np.float64).reshape(-1, 2),
+        np.ascontiguousarray(opponents, dtype=np.float64).reshape(-1, 2),
+        field.half_length,
+        field.half_width,
+        0.5 * field.goal_width,
+        sx,
+        params.to_goal_reach * sx,
+        w,
+        BLOCK_BASE,
+        SPEED_RATIO,
+        SOFTNESS,
     )
     # the probability cone: each kick's target score averaged with those of the neighbouring
     # directions, weights 1-2-1 (ScoreFunctions::scoreSelectableShot); with the default 60
@@ -495,7 +528,9 @@ class NaoDevilsBrain(TeamBrain):
         self.angles: FloatArray = np.arange(n, dtype=np.float64) * (2.0 * math.pi / n)
         # recommendedKickProvider.cfg's kickNames are three real kicks, no dribble: the preset's
         # kicks without the shortest
-        self.dists: FloatArray = np.asarray(dists, dtype=np.float64)[1:] if len(dists) > 1 else np.asarray(dists)
+        self.dists: FloatArray = (
+            np.asarray(dists, dtype=np.float64)[1:] if len(dists) > 1 else np.asarray(dists)
+        )
 
     def play(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
         b = clamp_ball(self.field, ball)
@@ -529,8 +564,10 @@ class NaoDevilsBrain(TeamBrain):
             return self.chase(perception, b)
         roles = role_selection(len(players), self.defensive)
         spots = [role_position(r, self.field, b, self.defensive, self.params) for r in roles]
-        cost = np.hypot(fp[:, None, 0] - np.array([s.x for s in spots])[None, :],
-                        fp[:, None, 1] - np.array([s.y for s in spots])[None, :])
+        cost = np.hypot(
+            fp[:, None, 0] - np.array([s.x for s in spots])[None, :],
+            fp[:, None, 1] - np.array([s.y for s in spots])[None, :],
+        )
         rows, cols = linear_sum_assignment(cost)
         mine = {players[r][0]: c for r, c in zip(rows.tolist(), cols.tolist(), strict=True)}
         k = mine.get(me, 0)
@@ -540,7 +577,12 @@ class NaoDevilsBrain(TeamBrain):
 
     def chase(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
         c = score_kicks(
-            self.field, self.angles, self.dists, ball, mates_xy(perception), opponents_xy(perception),
+            self.field,
+            self.angles,
+            self.dists,
+            ball,
+            mates_xy(perception),
+            opponents_xy(perception),
             self.params,
         )
         c = self.commitment.keep(perception.me.pose.point, ball, c, c.mode == "shoot")

@@ -47,12 +47,20 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 from scipy.optimize import linear_sum_assignment
 
 from soccermdp.domain.config import FieldSpec, Preset
 from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.kicking import clamp_ball
-from soccermdp.domain.sim.types import BALL_RADIUS, Annotation, BodySpec, KickCandidate, Perception, RobotCommand
+from soccermdp.domain.sim.types import (
+    BALL_RADIUS,
+    Annotation,
+    BodySpec,
+    KickCandidate,
+    Perception,
+    RobotCommand,
+)
 from soccermdp.domain.skills.areas import own_goal_centre, own_penalty_area
 from soccermdp.domain.skills.goalie import GOALIE_WALK, clear_direction
 from soccermdp.domain.skills.goto import go_to
@@ -62,6 +70,8 @@ from soccermdp.domain.teams.base import TeamBrain, is_goalie
 from soccermdp.domain.teams.passing import FloatArray, path_free
 from soccermdp.domain.teams.squad import by_distance, face_ball_at, field_players, on_field, opponents_xy
 from soccermdp.domain.teams.striker import ideal_target, we_attack
+
+BoolArray = npt.NDArray[np.bool_]
 
 #: Shot points across the goal mouth (``calculate_best_shot``: 19, 5 cm apart on a 1 m goal).
 SHOT_POINTS = 19
@@ -97,7 +107,9 @@ def scale(field: FieldSpec) -> float:
     return field.length / 9.0
 
 
-def shot_windows(field: FieldSpec, ball: Point, opponents: FloatArray, robot_radius: float) -> tuple[FloatArray, FloatArray]:
+def shot_windows(
+    field: FieldSpec, ball: Point, opponents: FloatArray, robot_radius: float
+) -> tuple[FloatArray, FloatArray]:
     """(points (19, 2) across their goal mouth, each one's window: ``distance_from_their_robots``).
 
     The window of a point is the smallest (distance off the line / distance along
@@ -151,20 +163,21 @@ def open_shot(field: FieldSpec, ball: Point, target: Point, opponents: FloatArra
     return not bool(blocking.any())
 
 
-def open_mates(ball: Point, mates: FloatArray, opponents: FloatArray, radius: float) -> FloatArray:
+def open_mates(ball: Point, mates: FloatArray, opponents: FloatArray, radius: float) -> BoolArray:
     """``check_if_open`` for each team-mate: no opponent within ``radius`` of it or of the pass segment."""
     if mates.shape[0] == 0:
         return np.zeros(0, dtype=bool)
     if opponents.shape[0] == 0:
         return np.ones(mates.shape[0], dtype=bool)
-    near = np.hypot(mates[:, 0][:, None] - opponents[:, 0][None, :],
-                    mates[:, 1][:, None] - opponents[:, 1][None, :]).min(axis=1)
+    near = np.hypot(
+        mates[:, 0][:, None] - opponents[:, 0][None, :], mates[:, 1][:, None] - opponents[:, 1][None, :]
+    ).min(axis=1)
     vx, vy = mates[:, 0] - ball.x, mates[:, 1] - ball.y
     vv = np.maximum(vx * vx + vy * vy, 1e-12)
     ex, ey = opponents[:, 0][None, :] - ball.x, opponents[:, 1][None, :] - ball.y
     t = np.clip((ex * vx[:, None] + ey * vy[:, None]) / vv[:, None], 0.0, 1.0)
     seg = np.hypot(ex - t * vx[:, None], ey - t * vy[:, None]).min(axis=1)
-    out: FloatArray = (near > radius) & (seg > radius)
+    out: BoolArray = (near > radius) & (seg > radius)
     return out
 
 
@@ -185,7 +198,7 @@ def striker_choice(
     params: RoboJacketsParams = DEFAULT_ROBOJACKETS,
     robot_radius: float = 0.12,
 ) -> StrikerChoice:
-    """Shoot if open, else pass to the open team-mate nearest their goal, else shoot through the best window."""
+    """Shoot if open, else pass to the open team-mate nearest their goal, else through the best window."""
     s = scale(field)
     max_kick = max(kicks)
     target = best_shot_point(field, ball, opponents, robot_radius)
@@ -205,8 +218,14 @@ def striker_choice(
     return StrikerChoice("shoot-window", shot.direction, shot.distance, target)
 
 
-def wall_slots(field: FieldSpec, ball: Point, n: int, robot_radius: float, params: RoboJacketsParams = DEFAULT_ROBOJACKETS) -> list[Point]:
-    """``Waller::get_task`` for wallers 0..n-1: on an arc round our goal centre, centred on the ball's direction.
+def wall_slots(
+    field: FieldSpec,
+    ball: Point,
+    n: int,
+    robot_radius: float,
+    params: RoboJacketsParams = DEFAULT_ROBOJACKETS,
+) -> list[Point]:
+    """``Waller::get_task`` for wallers 0..n-1: an arc round our goal centre, centred on the ball's line.
 
     The arc's radius is 4 robot radii + the penalty area's corner distance,
     but never more than 0.6 of the ball's distance (goal side of the ball).
@@ -226,7 +245,9 @@ def wall_slots(field: FieldSpec, ball: Point, n: int, robot_radius: float, param
     out = []
     for k in range(n):
         off = (k - 0.5 * (n - 1)) * spacing
-        out.append(on_field(Point(mid.x + off * tx, mid.y + off * ty), field.half_length, field.half_width, 0.1))
+        out.append(
+            on_field(Point(mid.x + off * tx, mid.y + off * ty), field.half_length, field.half_width, 0.1)
+        )
     return out
 
 
@@ -238,10 +259,8 @@ def split_defence(m: int, params: RoboJacketsParams = DEFAULT_ROBOJACKETS) -> tu
     return wallers, m - wallers
 
 
-def mark_targets(
-    field: FieldSpec, ball: Point, opponents: FloatArray, k: int, radius: float
-) -> list[Point]:
-    """Goal-side marking spots of the ``k`` most dangerous opponents (nearest our goal; not the one on the ball)."""
+def mark_targets(field: FieldSpec, ball: Point, opponents: FloatArray, k: int, radius: float) -> list[Point]:
+    """Goal-side spots marking the ``k`` most dangerous opponents (nearest our goal, bar the ball's)."""
     if k <= 0 or opponents.shape[0] == 0:
         return []
     g = own_goal_centre(field)
@@ -269,13 +288,17 @@ def seek_point(field: FieldSpec, ball: Point, opponents: FloatArray) -> Point:
     if opponents.shape[0] == 0:
         k = int(np.argmin(np.abs(pts[:, 1])))
         return Point(float(pts[k, 0]), float(pts[k, 1]))
-    near = np.hypot(pts[:, 0][:, None] - opponents[:, 0][None, :], pts[:, 1][:, None] - opponents[:, 1][None, :]).min(axis=1)
+    near = np.hypot(
+        pts[:, 0][:, None] - opponents[:, 0][None, :], pts[:, 1][:, None] - opponents[:, 1][None, :]
+    ).min(axis=1)
     score = np.minimum(near, 1.5) * path_free(ball.x, ball.y, pts, opponents) - 0.05 * np.abs(pts[:, 1])
     k = int(np.argmax(score))
     return Point(float(pts[k, 0]), float(pts[k, 1]))
 
 
-def goalie_block_point(field: FieldSpec, ball: Point, velocity: Point, me: Point, min_speed: float) -> Point | None:
+def goalie_block_point(
+    field: FieldSpec, ball: Point, velocity: Point, me: Point, min_speed: float
+) -> Point | None:
     """Where to stand to block a ball rolling towards our goal mouth (None if no shot is coming)."""
     hx, hg = field.half_length, 0.5 * field.goal_width
     speed = math.hypot(velocity.x, velocity.y)
@@ -354,12 +377,16 @@ class RoboJacketsBrain(TeamBrain):
         cmd = go_to(perception, self.body, Pose(spot.x, spot.y, heading), (), GOALIE_WALK)
         return cmd, Annotation("G", positioning_target=spot, mode="idle")
 
-    def strike(self, perception: Perception, ball: Point, opps: FloatArray) -> tuple[RobotCommand, Annotation]:
+    def strike(
+        self, perception: Perception, ball: Point, opps: FloatArray
+    ) -> tuple[RobotCommand, Annotation]:
         mates = np.array(
             [(r.pose.x, r.pose.y) for r in perception.teammates if not r.penalised and not is_goalie(r)],
             dtype=np.float64,
         ).reshape(-1, 2)
-        c = striker_choice(self.field, ball, mates, opps, self.preset.decision.kicks, self.params, self.body.radius)
+        c = striker_choice(
+            self.field, ball, mates, opps, self.preset.decision.kicks, self.params, self.body.radius
+        )
         c = self.commitment.keep(perception.me.pose.point, ball, c, c.mode == "shoot")
         cmd = approach_and_kick(perception, self.body, ball, c.direction, c.distance)
         chosen = KickCandidate(ideal_target(ball, c.direction, c.distance), 1.0 if c.mode == "shoot" else 0.5)

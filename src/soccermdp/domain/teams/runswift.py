@@ -167,7 +167,11 @@ def supporter_targets(c: Context, robots: FloatArray) -> FloatArray:
     goal_heading = math.atan2(b.y, b.x + hx)
     if c.in_own_goal_box(0.1 * s):
         if c.goalie_in_box:  # beside the ball, not in the way of the goalie
-            y = min(max(b.y - 0.7 * s, -0.4 * s), 0.1 * s) if left else min(max(b.y + 0.7 * s, -0.1 * s), 0.4 * s)
+            y = (
+                min(max(b.y - 0.7 * s, -0.4 * s), 0.1 * s)
+                if left
+                else min(max(b.y + 0.7 * s, -0.1 * s), 0.4 * s)
+            )
             pt = Point(b.x, y)
         else:  # on the goal line behind the ball
             pt = Point(-hx + 0.05 * s, min(max(b.y, -(hg - 0.25 * s)), hg - 0.25 * s))
@@ -295,9 +299,9 @@ def time_to_reach(
     turn = np.abs(np.angle(np.exp(1j * (to_target - poses[..., 2]))))
     final = np.abs(np.angle(np.exp(1j * (to_target - headings))))
     near = np.hypot(dx, dy) < 1e-6
-    out: FloatArray = np.where(near, 0.0, turn / params.turn_rate + final / params.strafe_rate) + np.hypot(
-        dx, dy
-    ) / walk
+    out: FloatArray = (
+        np.where(near, 0.0, turn / params.turn_rate + final / params.strafe_rate) + np.hypot(dx, dy) / walk
+    )
     return out
 
 
@@ -335,24 +339,29 @@ class RunswiftBrain(TeamBrain):
         b = clamp_ball(self.field, ball)
         if self.goalie or is_goalie(perception.me):
             return self.keep(perception, b)
-        robots = [
-            r for r in (perception.me, *perception.teammates) if not r.penalised and not is_goalie(r)
-        ]
+        robots = [r for r in (perception.me, *perception.teammates) if not r.penalised and not is_goalie(r)]
         robots.sort(key=lambda r: r.number)
         poses = np.array([(r.pose.x, r.pose.y, r.pose.theta) for r in robots], dtype=np.float64)
         # the ball player: quickest to a kick pose behind the ball, facing their goal
         aim = math.atan2(-b.y, self.field.half_length - b.x)
         st = kick_standoff(self.body)
         kick_pose = np.array([[b.x - st * math.cos(aim), b.y - st * math.sin(aim)]])
-        t_ball = time_to_reach(poses, np.repeat(kick_pose, len(robots), axis=0),
-                               np.full(len(robots), aim), self.body.max_forward, self.params)
+        t_ball = time_to_reach(
+            poses,
+            np.repeat(kick_pose, len(robots), axis=0),
+            np.full(len(robots), aim),
+            self.body.max_forward,
+            self.params,
+        )
         on_ball = robots[int(np.argmin(t_ball))].number
         if on_ball == perception.me.number:
             return self.ball_player(perception, b)
         keep = [k for k, r in enumerate(robots) if r.number != on_ball]
         ants = poses[keep]
         mine = [robots[k].number for k in keep].index(perception.me.number)
-        goalie = next((r for r in (perception.me, *perception.teammates) if is_goalie(r) and not r.penalised), None)
+        goalie = next(
+            (r for r in (perception.me, *perception.teammates) if is_goalie(r) and not r.penalised), None
+        )
         in_box = goalie is not None and own_penalty_area(self.field).contains(goalie.pose.point)
         c = Context(self.field, b, self.max_kick, in_box, self.params)
         roles = roles_for(len(keep))
@@ -360,8 +369,12 @@ class RunswiftBrain(TeamBrain):
         heads = np.arctan2(b.y - spots[..., 1], b.x - spots[..., 0])
         times = time_to_reach(ants[:, None, :], spots, heads, self.body.max_forward, self.params)
         k = minimax_assignment(times)[mine]
-        target = on_field(Point(float(spots[mine, k, 0]), float(spots[mine, k, 1])),
-                          self.field.half_length, self.field.half_width, 0.05)
+        target = on_field(
+            Point(float(spots[mine, k, 0]), float(spots[mine, k, 1])),
+            self.field.half_length,
+            self.field.half_width,
+            0.05,
+        )
         cmd = face_ball_at(perception, self.body, target, b)
         return cmd, Annotation("P", positioning_target=target, mode=roles[k])
 
@@ -399,7 +412,9 @@ class RunswiftBrain(TeamBrain):
             mode = "kick-long"
         else:
             goal = math.atan2(-ball.y, f.half_length - ball.x)
-            directions = np.array([wrap_angle(goal + a) for a in forward_directions(p.dribble_spread, 9).tolist()])
+            directions = np.array(
+                [wrap_angle(goal + a) for a in forward_directions(p.dribble_spread, 9).tolist()]
+            )
             aim = long_ball(f, ball, opps, min(kicks), directions, attack=True)
             mode = "dribble"
         aim, mode = self.commitment.keep(perception.me.pose.point, ball, (aim, mode), mode == "kick")
