@@ -1,6 +1,7 @@
 """Per-think cost of every team's brain at 3, 5 and 7 a side (median and p99 over many thinks).
 
-Run: ``.venv/bin/python benchmarks/bench_brains.py [--thinks N] [--sizes spl2009,spl2020,spl2023]``.
+Run: ``.venv/bin/python benchmarks/bench_brains.py [--thinks N] [--sizes spl2009,spl2020,spl2023]
+[--teams runswift,naodevils,...] [--no-kernel]``.
 Perceptions are built by hand (no engine): both teams at their kick-off poses, the ball
 drifting across the field and every robot jittering a little per think, so the warm start and
 the roles see realistic, changing input.  Every field player of the home team thinks.
@@ -32,7 +33,7 @@ from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.sim.types import BodySpec, GamePhase, Perception, SeenRobot
 from soccermdp.domain.skills.formation import kickoff_pose
 from soccermdp.domain.teams.dominant import receiving_point
-from soccermdp.domain.teams.registry import list_teams
+from soccermdp.domain.teams.registry import get_team, list_teams
 
 
 def layout(preset: Preset) -> tuple[list[tuple[int, float, float]], list[tuple[int, float, float]]]:
@@ -124,19 +125,23 @@ def main() -> None:
     ap.add_argument("--thinks", type=int, default=200, help="thinks per field player (default 200)")
     ap.add_argument("--sizes", default="spl2009,spl2020,spl2023", help="presets (3, 5, 7 a side)")
     ap.add_argument("--runs", type=int, default=7, help="runs of the kernel table (default 7)")
+    ap.add_argument("--teams", default="", help="comma-separated registered teams (default: every team)")
+    ap.add_argument("--no-kernel", action="store_true", help="leave out the dominant kernel table")
     args = ap.parse_args()
     sizes = args.sizes.split(",")
+    teams = [get_team(n) for n in args.teams.split(",")] if args.teams else list_teams()
     print(machine())
     print(f"us per think, median / p99 over {args.thinks} thinks of every home robot")
     heads = [f"{n} ({PRESETS[n].robots_per_team})" for n in sizes]
     print(f"{'team':16s}" + "".join(f" {h:>18s}" for h in heads))
-    for team in list_teams():
+    for team in teams:
         cells = []
         for name in sizes:
             c = time_team(PRESETS[name], team.make, args.thinks)
             cells.append(f"{1e6 * statistics.median(c):8.0f} / {1e6 * p99(c):6.0f}")
         print(f"{team.name:16s}" + "".join(f" {c:>18s}" for c in cells), flush=True)
-    dominant_table(sizes, args.runs)
+    if not args.no_kernel:
+        dominant_table(sizes, args.runs)
 
 
 if __name__ == "__main__":

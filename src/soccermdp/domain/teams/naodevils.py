@@ -70,7 +70,7 @@ from soccermdp.domain.sim.types import Annotation, BodySpec, KickCandidate, Perc
 from soccermdp.domain.skills.areas import own_penalty_area
 from soccermdp.domain.skills.goalie import GOALIE_WALK
 from soccermdp.domain.skills.goto import go_to
-from soccermdp.domain.skills.kick import approach_and_kick
+from soccermdp.domain.skills.kick import approach_and_kick, kick_standoff
 from soccermdp.domain.teams.aim import Commitment
 from soccermdp.domain.teams.base import TeamBrain, is_goalie
 from soccermdp.domain.teams.passing import BLOCK_BASE, SOFTNESS, SPEED_RATIO, FloatArray
@@ -134,6 +134,8 @@ class NaoDevilsParams:
     opponents_to_goal_heat: float = -1.0
     #: Distance (m, their 4000) within which a robot is placed to kick on from a cell.
     to_goal_reach: float = 4.0
+    #: An opponent this close (m) to the ball puts it in danger (the time probability counts).
+    danger: float = 1.5
     #: Directions the kicker considers (the preset's 24 are too coarse for a goal mouth; the cone
     #: averages neighbours, so a step should be about a kick's direction sigma).
     directions: int = 60
@@ -474,11 +476,13 @@ def score_kicks(
     mates: FloatArray,
     opponents: FloatArray,
     params: NaoDevilsParams = DEFAULT_NAODEVILS,
+    time_probability: FloatArray | None = None,
 ) -> KickScores:
     """The recommended kick (see the module docstring); kicks are angle-major: k = i_angle * n_dist + i_dist.
 
-    Compiled (:func:`_kernel`); :func:`target_scores` and ``passing.path_free`` are the numpy
-    reference it is tested against.
+    ``time_probability`` (one per direction, :func:`time_probability`; default 1): the chance the
+    kicker lines the kick up before an opponent steals the ball.  Compiled (:func:`_kernel`);
+    :func:`target_scores` and ``passing.path_free`` are the numpy reference it is tested against.
     """
     na, nd = angles.shape[0], dists.shape[0]
     a = np.repeat(angles, nd)
@@ -507,12 +511,45 @@ def score_kicks(
     # directions a step is 6 degrees, about one sigma of a realistic kick
     grid = score.reshape(na, nd)
     cone = ((np.roll(grid, 1, axis=0) + 2.0 * grid + np.roll(grid, -1, axis=0)) / 4.0).ravel()
-    # P(success): the roll is not intercepted (ours; the release rates a kick's precision cone)
+    # P(success): lined up in time (getTimeProbability) x the roll not intercepted (ours)
+    if time_probability is not None:
+        success = success * np.repeat(time_probability, nd)
     no_success = params.opponents_heat + params.opponents_to_goal_heat
     executable = success * cone + (1.0 - success) * no_success
     k = int(np.argmax(executable))
     mode = "shoot" if goal[k] else "kick"
     return KickScores(k, float(a[k]), float(dist[k]), float(executable[k]), mode, t, executable)
+
+
+def time_probability(
+    angles: FloatArray, ball: Point, me: Pose, opponents: FloatArray, body: BodySpec, params: NaoDevilsParams
+) -> FloatArray:
+    """``ProbabilityFunctions::getTimeProbability`` per kick direction.
+
+    The kicker's time (``PathUtils::getPathTime`` to the kick pose: the walk, longer by up to a
+    half circle round the ball when it must get round it (beyond 90 degrees), and the turn,
+    plus the kick itself) against the time until the opponent nearest the ball reaches it;
+    P = 0.5 +- 0.5 (1 - 2^(-2/3 |dt|)), floored at 0.2 ("there can always be something wrong with
+    the opponent").  1 when no opponent is within ``danger`` of the ball.
+    """
+    if opponents.shape[0] == 0:
+        return np.ones(angles.shape[0])
+    d_opp = float(np.hypot(opponents[:, 0] - ball.x, opponents[:, 1] - ball.y).min())
+    if d_opp > params.danger:
+        return np.ones(angles.shape[0])
+    st = kick_standoff(body)
+    px, py = ball.x - st * np.cos(angles), ball.y - st * np.sin(angles)
+    to_ball = math.atan2(ball.y - me.y, ball.x - me.x)
+    around = np.abs(np.mod(to_ball - angles + math.pi, 2.0 * math.pi) - math.pi)  # 0: already behind it
+    factor = np.clip((around - 0.5 * math.pi) / (0.5 * math.pi), 0.0, 1.0)
+    walk = np.hypot(px - me.x, py - me.y) + factor * math.pi * st
+    turn = np.abs(np.mod(angles - me.theta + math.pi, 2.0 * math.pi) - math.pi)
+    ours = walk / body.max_forward + turn / body.max_turn + body.kick_duration
+    theirs = max(d_opp - BLOCK_BASE, 0.0) / body.max_forward
+    f = 1.0 - np.power(2.0, -(2.0 / 3.0) * np.abs(ours - theirs))
+    p = np.where(ours > theirs, 0.5 - 0.5 * f, 0.5 + 0.5 * f)
+    out: FloatArray = 0.2 + 0.8 * p
+    return out
 
 
 class NaoDevilsBrain(TeamBrain):
@@ -576,14 +613,10 @@ class NaoDevilsBrain(TeamBrain):
         return cmd, Annotation("P", positioning_target=target, mode=roles[k])
 
     def chase(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
+        opps = opponents_xy(perception)
+        on_time = time_probability(self.angles, ball, perception.me.pose, opps, self.body, self.params)
         c = score_kicks(
-            self.field,
-            self.angles,
-            self.dists,
-            ball,
-            mates_xy(perception),
-            opponents_xy(perception),
-            self.params,
+            self.field, self.angles, self.dists, ball, mates_xy(perception), opps, self.params, on_time
         )
         c = self.commitment.keep(perception.me.pose.point, ball, c, c.mode == "shoot")
         cmd = approach_and_kick(perception, self.body, ball, c.direction, c.distance)
