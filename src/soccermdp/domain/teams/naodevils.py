@@ -39,19 +39,22 @@ and ``Config/``):
   at 0.75 x the angle from a point 0.5 m behind the goal centre to the ball,
   outside them 45 degrees off the line from the near post.
 * **Kick choice** (``RecommendedKickProvider``, ``KickManager/Functions/
-  ScoreFunctions.cpp``, ``PositionInfoProvider/PositionInfoUtils.h``,
-  ``Config/recommendedKickProvider.cfg``): every kick of the preset's set
-  (directions x distances) is scored at its target: into their goal +10,
-  into ours -10, out of the field -2; inside, the "goals heat" (``getGoalsHeat``:
-  0.2 x how far from our goal, 0.6 x how far up the field, 0.2 x the goal's
-  opening angle) + 3 if the target's goals heat beats the ball's + the better
-  of the kicker's and the team-mates' heat (nearness, and how well placed to
-  kick on to their goal, weights 1 and 2) - the opponents' heat (nearness and
-  placement to kick at our goal, -1 each).  Each target's score is averaged
-  with its neighbouring directions (the probability cone, weights 1-2-1), then
-  weighed by P(success) (the kick's path free): P x score + (1 - P) x -2
-  (``scoreExecutableShot``, ``getNoSuccessScore``).  The best kick wins, kept
-  while lining up (their hysteresis).
+  ScoreFunctions.cpp``, ``ProbabilityFunctions.h``, ``SelectFunctions_.cpp``,
+  ``PositionInfoProvider/PositionInfoUtils.h``, ``Config/recommendedKickProvider.cfg``):
+  every kick (60 directions x the preset's kicks but the shortest: the config's
+  ``kickNames`` are three real kicks, no dribble) is scored at its target: into
+  their goal +10, into ours -10, out of the field -2; inside, the "goals heat"
+  (``getGoalsHeat``: 0.2 x how far from our goal, 0.6 x how far up the field,
+  0.2 x the goal's opening angle) + 3 if the target's goals heat beats the ball's
+  + the better of the kicker's heat (taken at the ball, where it stands to kick:
+  nearness and placement to kick on to their goal) and 2 x the team-mates'
+  placement - the opponents' nearness and placement to kick at our goal.  Each
+  target's score is averaged with its neighbouring directions (the probability
+  cone, 1-2-1), then weighed by P(success): P x score + (1 - P) x -2
+  (``scoreExecutableShot``, ``getNoSuccessScore``), P the time probability
+  (``getTimeProbability``: the kicker's path time to the kick pose against the
+  nearest opponent's time to the ball) x P(path free) (ours).  The best kick
+  wins, kept while lining up (their hysteresis).
 """
 
 from __future__ import annotations
