@@ -41,6 +41,11 @@ def test_assignment_minimises_the_longest_time_then_the_next(n: int, data: st.Da
         assert key <= other
 
 
+def test_more_anticipators_than_permutable_still_take_one_role_each() -> None:
+    times = np.random.default_rng(0).random((8, 8))
+    assert sorted(minimax_assignment(times)) == list(range(8))
+
+
 def test_roles_come_in_priority_order() -> None:
     assert roles_for(1) == ["supporter"]
     assert roles_for(2) == ["supporter", "defender"]

@@ -54,6 +54,7 @@ from functools import lru_cache
 
 import numpy as np
 import numpy.typing as npt
+from scipy.optimize import linear_sum_assignment
 
 from soccermdp.domain.config import FieldSpec, Preset
 from soccermdp.domain.frame import Point, Pose, wrap_angle
@@ -305,6 +306,10 @@ def time_to_reach(
     return out
 
 
+#: Beyond this many anticipators (an 8-a-side team and more) the permutations are too many.
+MAX_PERMUTED = 6
+
+
 @lru_cache(maxsize=16)
 def _permutations(n: int) -> npt.NDArray[np.int64]:
     return np.array(list(itertools.permutations(range(n))), dtype=np.int64).reshape(-1, n)
@@ -314,11 +319,18 @@ def minimax_assignment(times: FloatArray) -> list[int]:
     """Role index per robot (row) minimising the longest time, then the second longest, ...
 
     ``times[i, j]``: robot i's time to role j's spot (square).  Ties: the first
-    permutation in ``itertools.permutations`` order (rUNSWift's stable sort).
+    permutation in ``itertools.permutations`` order (rUNSWift's stable sort).  With more than
+    ``MAX_PERMUTED`` robots: the least total time.
     """
     n = times.shape[0]
     if n == 0:
         return []
+    if n > MAX_PERMUTED:  # more than 6! orders: the least total time instead (our fallback)
+        rows, cols = linear_sum_assignment(times)
+        out = [0] * n
+        for r, c in zip(rows.tolist(), cols.tolist(), strict=True):
+            out[r] = c
+        return out
     perms = _permutations(n)
     t = times[np.arange(n)[None, :], perms]
     t = -np.sort(-t, axis=1)  # each row descending
