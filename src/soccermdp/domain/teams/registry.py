@@ -198,7 +198,8 @@ _TEAMS: tuple[TeamSpec, ...] = (
     TeamSpec(
         "runswift",
         "held-out pool 2: rUNSWift's supporter / defender / upfielder positions by a minimax role"
-        " assignment, a ball player that dribbles unless a shot is free, a goalie on its line (2022, 2025)",
+        " assignment, a ball player that dribbles unless a shot is free or it is pressed, a goalie on its"
+        " line (2022, 2025)",
         make_runswift,
     ),
     TeamSpec(
