@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 
 from soccermdp.domain.config import PRESETS, FieldSpec
 from soccermdp.domain.frame import Point, Pose
+from soccermdp.domain.skills.areas import own_penalty_area
 from soccermdp.domain.teams.runswift import (
     DEFAULT_RUNSWIFT,
     ROLES,
@@ -84,9 +85,11 @@ def test_supporter_and_defender_stand_goal_side_of_the_ball(
     gx, gy = -hx - ball.x, -ball.y
     n = math.hypot(gx, gy)
     along = ((sup[0] - ball.x) * gx + (sup[1] - ball.y) * gy) / n
-    assert 0.8 * s - 1e-9 <= along <= 1.5 * s + 1e-9
     across = abs((sup[0] - ball.x) * gy - (sup[1] - ball.y) * gx) / n
-    assert math.isclose(across, off, abs_tol=1e-9) or box  # the goalie's box line may push it up
+    pushed = box and math.isclose(sup[0], own_penalty_area(field).front + 0.2 * s)
+    if not pushed:  # with our goalie in its box the supporter stays out of it (MIN_X_WHEN_GOALIE_IN_BOX)
+        assert 0.8 * s - 1e-9 <= along <= 1.5 * s + 1e-9
+        assert math.isclose(across, off, abs_tol=1e-9)
     # the defender: between our goal and the ball, the segment clamp(d - K, 0.8, 3.2) m from the goal
     for dx, dy in defender_targets(c, r):
         dist = math.hypot(dx + hx, dy)
