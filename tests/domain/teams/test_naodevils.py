@@ -130,7 +130,9 @@ def test_compiled_kick_scores_match_the_numpy_reference(
     ref = free * cone + (1 - free) * (
         DEFAULT_NAODEVILS.opponents_heat + DEFAULT_NAODEVILS.opponents_to_goal_heat
     )
-    assert np.allclose(got.scores, ref, rtol=1e-9, atol=1e-9)
+    # sqrt(1 - acos(cos) / pi) amplifies the last bit of a cos near -1 (a robot straight behind a
+    # cell on its way to the goal): the two sums round apart by up to ~1e-6 there
+    assert np.allclose(got.scores, ref, rtol=1e-6, atol=1e-5)
     assert np.allclose(got.targets, targets)
     assert got.scores[got.index] == got.scores.max()
     assert (got.mode == "shoot") == bool(goal[got.index])
