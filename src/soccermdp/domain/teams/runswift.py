@@ -102,6 +102,8 @@ class RunswiftParams:
     pressure: float = 0.6
     #: Dribble directions within this (rad) of the goal direction.
     dribble_spread: float = 1.05
+    #: The last ball player stays on the ball unless another is quicker by this (s) (ours).
+    keep_ball: float = 0.5
 
 
 DEFAULT_RUNSWIFT = RunswiftParams()
@@ -346,6 +348,8 @@ class RunswiftBrain(TeamBrain):
         self.commitment: Commitment[tuple[Aim, str]] = Commitment()
         #: The goalie's state: out for the ball (2025 Goalie.py's ApproachBall), else in goal.
         self.out = False
+        #: The field player this robot last saw on the ball.
+        self.last_on_ball = -1
 
     def play(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
         b = clamp_ball(self.field, ball)
@@ -365,7 +369,13 @@ class RunswiftBrain(TeamBrain):
             self.body.max_forward,
             self.params,
         )
+        # hysteresis (ours, after rUNSWift's flags): the last ball player keeps the ball unless another
+        # is quicker by ``keep_ball`` s, so that the robots' noisy world models rarely disagree
+        last = [k for k, r in enumerate(robots) if r.number == self.last_on_ball]
+        if last:
+            t_ball[last[0]] -= self.params.keep_ball
         on_ball = robots[int(np.argmin(t_ball))].number
+        self.last_on_ball = on_ball
         if on_ball == perception.me.number:
             return self.ball_player(perception, b)
         keep = [k for k, r in enumerate(robots) if r.number != on_ball]
