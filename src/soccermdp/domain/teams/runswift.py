@@ -42,7 +42,8 @@ the role assignment and the 2025 goalie are published):
   at the goal when the goal is within the longest kick and the shot is likely
   free, **kicks long** (the longest kick forward past the opponents) when an
   opponent presses it in our half, and otherwise **dribbles**: the shortest
-  kick towards the goal, in the freest direction within 60 degrees of it.
+  kick towards the goal, in the freest direction within 60 degrees of it.  The
+  ball player keeps the ball unless another is 0.5 s quicker (ours).
 """
 
 from __future__ import annotations
