@@ -11,8 +11,11 @@ from soccermdp.domain.teams.compact import make_compact
 from soccermdp.domain.teams.dominant import make_dominant
 from soccermdp.domain.teams.helios import make_helios
 from soccermdp.domain.teams.mdp import MdpVariant, make_mdp, mdp_variant
+from soccermdp.domain.teams.naodevils import make_naodevils
 from soccermdp.domain.teams.pressing import make_pressing
 from soccermdp.domain.teams.priority import make_priority
+from soccermdp.domain.teams.robojackets import make_robojackets
+from soccermdp.domain.teams.runswift import make_runswift
 from soccermdp.domain.teams.villa import make_villa
 from soccermdp.domain.teams.voronoi import make_voronoi
 from soccermdp.errors import InputError
@@ -210,21 +213,43 @@ _TEAMS: tuple[TeamSpec, ...] = (
     ),
     TeamSpec(
         "bhuman",
-        "held-out pool: B-Human's goalkeeper on the ball-posts bisector, striker shooting only into a"
-        " free goal angle, else pass or dribble (code release 2025)",
+        "development pool (held out in 0.3.0): B-Human's goalkeeper on the ball-posts bisector,"
+        " striker shooting only into a free goal angle, else pass or dribble (code release 2025)",
         make_bhuman,
     ),
     TeamSpec(
         "helios",
-        "held-out pool: HELIOS-like positions from a Delaunay formation table on the ball, safe passes,"
-        " shots only on an open course (Akiyama & Noda 2008; helios-base)",
+        "development pool (held out in 0.3.0): HELIOS-like positions from a Delaunay formation table"
+        " on the ball, safe passes, shots only on an open course (Akiyama & Noda 2008; helios-base)",
         make_helios,
     ),
     TeamSpec(
         "utaustinvilla",
-        "held-out pool: a formation of offsets round the ball, roles assigned greedily by distance,"
-        " the nearest robot (goalie too) kicks at the goal (UT Austin Villa 3D base code)",
+        "development pool (held out in 0.3.0): a formation of offsets round the ball, roles assigned"
+        " greedily by distance, the nearest robot (goalie too) kicks at the goal"
+        " (UT Austin Villa 3D base code)",
         make_villa,
+    ),
+    # the second held-out pool (docs/evaluation-plan.md, session 6): never played against MDP teams
+    # while those are being changed
+    TeamSpec(
+        "runswift",
+        "held-out pool 2: rUNSWift's supporter / defender / upfielder positions by a minimax role"
+        " assignment, a ball player that dribbles unless a shot is free or it is pressed, a goalie on its"
+        " line (2022, 2025)",
+        make_runswift,
+    ),
+    TeamSpec(
+        "naodevils",
+        "held-out pool 2: Nao Devils' role sets (defensive / offensive by the ball's direction), wings ahead"
+        " of the ball, a single defender, a heat-map kick choice, a goal-line keeper (code release 2024)",
+        make_naodevils,
+    ),
+    TeamSpec(
+        "robojackets",
+        "held-out pool 2: RoboJackets' SSL defence (a wall on an arc, goal-side man-marking), a striker"
+        " shooting through the widest window or passing to an open mate (robocup-software)",
+        make_robojackets,
     ),
 )
 
