@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from enum import IntEnum
 from functools import lru_cache
 
 import numpy as np
@@ -20,16 +19,7 @@ from soccermdp.domain.config import DecisionParams, FieldSpec
 from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point
 from soccermdp.domain.mdp import BallControlValue
-
-
-class Outcome(IntEnum):
-    """Where the ideal kick ends."""
-
-    FIELD = 0
-    GOAL_FOR = 1
-    GOAL_AGAINST = -1
-    OUT = 2
-
+from soccermdp.domain.outcome import Outcome as Outcome  # re-exported: positioning reads it here
 
 _OUTCOMES = {o.value: o for o in Outcome}  # a dict lookup: Outcome(v) is ten times slower
 
@@ -110,20 +100,6 @@ def kick_set(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
     return angles, dists
 
 
-_last_set: tuple[DecisionParams, tuple[np.ndarray, np.ndarray]] | None = None
-
-
-def kick_set_of(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`kick_set`, remembering the last params object (hashing it costs more than the rest)."""
-    global _last_set
-    last = _last_set
-    if last is not None and last[0] is params:
-        return last[1]
-    out = kick_set(params)
-    _last_set = (params, out)
-    return out
-
-
 def aligned(
     ev: KickEvaluation, value: BallControlValue, kicker: Point, t_opp: float, align_time: float
 ) -> KickEvaluation:
@@ -196,29 +172,39 @@ def evaluate_kicks(
     ball: Point,
     own_xy: np.ndarray,
     opp_xy: np.ndarray,
+    own_blockers: np.ndarray | None = None,
+    opp_blockers: np.ndarray | None = None,
 ) -> KickEvaluation:
     """Q of every kick from ``ball`` with every robot where it is now.
 
     With a kick scatter in ``params``, ``q_us``/``q_them`` are each kick's expected Q
     over the scatter (3 x 3 Gauss-Hermite points); with a block radius, a kick whose path
     passes a robot of the other team is worth the value where it stops (docs/model.md).
-    Targets and outcomes stay the ideal, unblocked ones.
+    Targets and outcomes stay the ideal, unblocked ones.  ``own_blockers``/``opp_blockers``:
+    the robots that can block (default: every robot on the field of that team).
     """
     z = clamp_ball(field, ball)
-    angles, dists = kick_set_of(params)
+    angles, dists = kick_set(params)
     g = value.grid
     hl, hw, hg = 0.5 * field.length, 0.5 * field.width, 0.5 * field.goal_width
     v0, v1 = value.own, value.opp
     x0, y0 = g.x0, g.y0
     block, reach = params.block_radius, params.block_reach
+    speed, decel = params.intercept_speed, params.ball_deceleration
+    ob = own_xy if own_blockers is None else own_blockers
+    tb = opp_xy if opp_blockers is None else opp_blockers
 
     def values(d: np.ndarray, a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         t, qu, qt, o = kernels.kick_values(
             z.x, z.y, d, a, hl, hw, hg, v0, v1, x0, y0, g.dx, g.dy, own_xy, opp_xy,
         )
-        if block > 0.0:  # our kick stopped by an opponent: they play it (layer 1)
-            kernels.block_kicks(z.x, z.y, t, qu, opp_xy, block, hl, hw, v1, x0, y0, g.dx, g.dy, reach)
-            kernels.block_kicks(z.x, z.y, t, qt, own_xy, block, hl, hw, v0, x0, y0, g.dx, g.dy, reach)
+        if params.blocking:  # our kick stopped by an opponent: they play it (layer 1)
+            kernels.block_kicks(
+                z.x, z.y, t, qu, tb, block, hl, hw, v1, x0, y0, g.dx, g.dy, reach, speed, decel
+            )
+            kernels.block_kicks(
+                z.x, z.y, t, qt, ob, block, hl, hw, v0, x0, y0, g.dx, g.dy, reach, speed, decel
+            )
         return t, qu, qt, o
 
     targets, q_us, q_them, outcomes = values(dists, angles)

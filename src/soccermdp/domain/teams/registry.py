@@ -3,31 +3,22 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Protocol
 
-import numpy as np
-
-from soccermdp.domain.config import Preset
-from soccermdp.domain.sim.types import BodySpec, Brain
+from soccermdp.domain.sim.types import BALL_RADIUS, BodySpec, BrainFactory
 from soccermdp.domain.teams.bhuman import make_bhuman
 from soccermdp.domain.teams.chaser import make_chaser
 from soccermdp.domain.teams.compact import make_compact
 from soccermdp.domain.teams.dominant import make_dominant
 from soccermdp.domain.teams.helios import make_helios
 from soccermdp.domain.teams.mdp import MdpVariant, make_mdp, mdp_variant
+from soccermdp.domain.teams.naodevils import make_naodevils
 from soccermdp.domain.teams.pressing import make_pressing
 from soccermdp.domain.teams.priority import make_priority
+from soccermdp.domain.teams.robojackets import make_robojackets
+from soccermdp.domain.teams.runswift import make_runswift
 from soccermdp.domain.teams.villa import make_villa
 from soccermdp.domain.teams.voronoi import make_voronoi
 from soccermdp.errors import InputError
-
-
-class BrainFactory(Protocol):
-    """Makes the brain of robot ``number`` (1 is the goalie); ``body`` defaults to BodySpec()."""
-
-    def __call__(
-        self, number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None
-    ) -> Brain: ...
 
 
 @dataclass(frozen=True, slots=True)
@@ -60,6 +51,13 @@ CLOSE_BLOCK_REACH = 0.5
 #: match logs (approaches turning 60 degrees or more took ~2 s longer than straight ones for a
 #: ~80 degree turn; docs/results.md), not tuned on results.
 ALIGN_TIME = 1.5
+
+#: ``mdp-intercept``: a robot stops a kick when its centre comes within body + ball radius of
+#: the ball's path (0.1525 m), closing in at walking speed (0.2 m/s, a NAO's ``max_forward``)
+#: for as long as the ball takes to get there.  Both are the simulated bodies' own numbers,
+#: not tuned.
+INTERCEPT_RADIUS = BodySpec().radius + BALL_RADIUS
+INTERCEPT_SPEED = BodySpec().max_forward
 
 _TEAMS: tuple[TeamSpec, ...] = (
     TeamSpec(
@@ -132,6 +130,47 @@ _TEAMS: tuple[TeamSpec, ...] = (
         mdp_variant(MdpVariant(), {"align_time": ALIGN_TIME, "support_when_flat": True}),
     ),
     TeamSpec(
+        "mdp-keeper",
+        "mdp-support whose goalie guards like B-Human's: on the bisector of the posts' angle at the"
+        " ball, as far out as covers it with its reach",
+        mdp_variant(MdpVariant(goalie="bisector"), {"align_time": ALIGN_TIME, "support_when_flat": True}),
+    ),
+    TeamSpec(
+        "mdp-intercept",
+        "mdp-support whose kicks can be intercepted: a robot within body + ball radius of the path,"
+        f" closing at {INTERCEPT_SPEED:g} m/s while the ball rolls there, stops it (docs/model.md)",
+        mdp_variant(
+            MdpVariant(),
+            {
+                "align_time": ALIGN_TIME, "support_when_flat": True,
+                "block_radius": INTERCEPT_RADIUS, "intercept_speed": INTERCEPT_SPEED,
+            },
+        ),
+    ),
+    TeamSpec(
+        "mdp-keeper-intercept",
+        "mdp-keeper (B-Human's bisector goalie) whose kicks can be intercepted as mdp-intercept's",
+        mdp_variant(
+            MdpVariant(goalie="bisector"),
+            {
+                "align_time": ALIGN_TIME, "support_when_flat": True,
+                "block_radius": INTERCEPT_RADIUS, "intercept_speed": INTERCEPT_SPEED,
+            },
+        ),
+    ),
+    TeamSpec(
+        "mdp-shooter",
+        "mdp-keeper whose shots must beat the goalkeeper: the other team's goalie alone intercepts,"
+        " as in mdp-intercept (body + ball radius, walking speed while the ball rolls)",
+        mdp_variant(
+            MdpVariant(goalie="bisector"),
+            {
+                "align_time": ALIGN_TIME, "support_when_flat": True, "block_radius": INTERCEPT_RADIUS,
+                "intercept_speed": INTERCEPT_SPEED, "block_goalie_only": True,
+            },
+        ),
+    ),
+    TeamSpec(
         "mdp-learned",
         "mdp-aligned deciding with the learned ball-control model shipped in the package (possession"
         " from reach times, kick outcomes with interception; docs/learning.md)",
@@ -174,27 +213,50 @@ _TEAMS: tuple[TeamSpec, ...] = (
     ),
     TeamSpec(
         "bhuman",
-        "held-out pool: B-Human's goalkeeper on the ball-posts bisector, striker shooting only into a"
-        " free goal angle, else pass or dribble (code release 2025)",
+        "development pool (held out in 0.3.0): B-Human's goalkeeper on the ball-posts bisector,"
+        " striker shooting only into a free goal angle, else pass or dribble (code release 2025)",
         make_bhuman,
     ),
     TeamSpec(
         "helios",
-        "held-out pool: HELIOS-like positions from a Delaunay formation table on the ball, safe passes,"
-        " shots only on an open course (Akiyama & Noda 2008; helios-base)",
+        "development pool (held out in 0.3.0): HELIOS-like positions from a Delaunay formation table"
+        " on the ball, safe passes, shots only on an open course (Akiyama & Noda 2008; helios-base)",
         make_helios,
     ),
     TeamSpec(
         "utaustinvilla",
-        "held-out pool: a formation of offsets round the ball, roles assigned greedily by distance,"
-        " the nearest robot (goalie too) kicks at the goal (UT Austin Villa 3D base code)",
+        "development pool (held out in 0.3.0): a formation of offsets round the ball, roles assigned"
+        " greedily by distance, the nearest robot (goalie too) kicks at the goal"
+        " (UT Austin Villa 3D base code)",
         make_villa,
+    ),
+    # the second held-out pool (docs/evaluation-plan.md, session 6): never played against MDP teams
+    # while those are being changed
+    TeamSpec(
+        "runswift",
+        "held-out pool 2: rUNSWift's supporter / defender / upfielder positions by a minimax role"
+        " assignment, a ball player that dribbles unless a shot is free or it is pressed, a goalie on its"
+        " line (2022, 2025)",
+        make_runswift,
+    ),
+    TeamSpec(
+        "naodevils",
+        "held-out pool 2: Nao Devils' role sets (defensive / offensive by the ball's direction), wings ahead"
+        " of the ball, a single defender, a heat-map kick choice, a goal-line keeper (code release 2024)",
+        make_naodevils,
+    ),
+    TeamSpec(
+        "robojackets",
+        "held-out pool 2: RoboJackets' SSL defence (a wall on an arc, goal-side man-marking), a striker"
+        " shooting through the widest window or passing to an open mate (robocup-software)",
+        make_robojackets,
     ),
 )
 
 #: Decision parameters a sweep variant ``mdp@gamma=0.8,cell=0.25`` may set.
 DECISION_KEYS = (
     "gamma", "cell", "min_reach", "kick_angle_sd", "kick_distance_sd", "block_radius", "block_reach",
+    "intercept_speed",
     "align_time",
 )
 #: The kicker's commitment (:class:`MdpVariant`), settable the same way.
