@@ -251,7 +251,7 @@ class MatchCore:
     def home_potential(self, state: SimState) -> float:
         """Phi of HOME in its own frame (the world frame in the first half); AWAY's is its negation."""
         assert self.potential is not None
-        sign = 1.0 if state.game.half == 1 else -1.0
+        sign = 1.0 if state.home_attacks_positive_x() else -1.0
         n = self.n
         xy = np.array([(r.x, r.y) for r in state.robots], dtype=np.float64).reshape(2 * n, 2) * sign
         b = state.ball
@@ -287,7 +287,7 @@ class MatchCore:
         b = s.ball
         ball = np.array((b.x, b.y, b.vx, b.vy))
         out = np.empty((n2, self.obs_size), dtype=np.float32)
-        flip = 1.0 if s.game.half == 1 else -1.0
+        flip = 1.0 if s.home_attacks_positive_x() else -1.0
         hl, left = self.spec.field.half_length, self._time_left()
         observe(r, ball, flip, hl, left, self._sign, self.others, self.obs_low, self.obs_high, out)
         return out

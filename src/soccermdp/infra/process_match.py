@@ -19,7 +19,7 @@ from collections.abc import Sequence
 from typing import IO, Any
 
 from soccermdp.domain.sim.match import Decision, MatchConfig, MatchHeader, MatchResult
-from soccermdp.domain.sim.state import Event, SimState
+from soccermdp.domain.sim.state import Event, SimState, attacks_positive_x
 from soccermdp.domain.sim.types import Annotation, GamePhase, Perception, RobotCommand, RobotKey, Side
 from soccermdp.errors import InputError
 from soccermdp.infra import matchlog, protocol
@@ -75,7 +75,7 @@ class MatchNews:
     def game_json(self, e: Event, side: Side) -> dict[str, Any]:
         """Event ``e`` as team ``side``'s ``game`` message (own frame, score [ours, theirs])."""
         home = side is Side.HOME
-        sign = 1.0 if home == (self._half == 1) else -1.0
+        sign = 1.0 if attacks_positive_x(side, self._half) else -1.0
         out: dict[str, Any] = {
             "type": "game",
             "t": e.time,

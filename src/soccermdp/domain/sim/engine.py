@@ -43,7 +43,7 @@ from soccermdp.domain.sim.noise import ActuationNoise
 from soccermdp.domain.sim.physics import PhysicsWorld
 from soccermdp.domain.sim.rolling import kick_speed
 from soccermdp.domain.sim.spec import SimSpec
-from soccermdp.domain.sim.state import BallState, Event, GameState, RobotState, SimState
+from soccermdp.domain.sim.state import BallState, Event, GameState, RobotState, SimState, attacks_positive_x
 from soccermdp.domain.sim.tick_kernel import NCOLS, SKIP, TH, TW, TX, VX, W, control_tick, ready_status
 from soccermdp.domain.sim.tick_kernel import NOISE_PER_ROBOT as _NOISE_PER_ROBOT
 from soccermdp.domain.sim.types import GamePhase, KickCommand, RobotCommand, RobotKey, Side
@@ -284,7 +284,7 @@ class Engine:
         return _sim_state(wk.tick, wk.time, wk.g.freeze(), _ball_state(*b), robots, tuple(wk.events))
 
     def _attacks_positive(self, g: _Game, side: Side) -> bool:
-        return (side is Side.HOME) == (g.half == 1)
+        return attacks_positive_x(side, g.half)
 
     def _ticks(
         self, wk: _Work, world: PhysicsWorld, cmds: list[RobotCommand], z: np.ndarray | None, ticks: int
@@ -454,7 +454,7 @@ class Engine:
         p = self._kickoff_cache.get(ck)
         if p is None:
             poses = rules.kickoff_poses(self.spec, key.side is kickoff)
-            attacks_pos = (key.side is Side.HOME) == (half == 1)
+            attacks_pos = attacks_positive_x(key.side, half)
             p = to_world_pose(poses[(key.number - 1) % len(poses)], attacks_pos)
             self._kickoff_cache[ck] = p
         return p
@@ -521,7 +521,7 @@ class Engine:
             return
         zone = rules.ball_zone(spec, bx, by)
         if zone == rules.GOAL_POSITIVE or zone == rules.GOAL_NEGATIVE:
-            home_pos = g.half == 1
+            home_pos = attacks_positive_x(Side.HOME, g.half)
             scorer = Side.HOME if (zone == rules.GOAL_POSITIVE) == home_pos else Side.AWAY
             if scorer is Side.HOME:
                 g.score_home += 1

@@ -35,7 +35,7 @@ from soccermdp.domain.sim.noise import NoiseProfile
 from soccermdp.domain.sim.perception import BallMemory, Perceiver
 from soccermdp.domain.sim.scenario import initial_state, placed
 from soccermdp.domain.sim.spec import MAX_DURATION, SimSpec
-from soccermdp.domain.sim.state import Event, SimState
+from soccermdp.domain.sim.state import Event, SimState, attacks_positive_x
 from soccermdp.domain.sim.types import Annotation, Brain, GamePhase, Perception, RobotCommand, RobotKey, Side
 from soccermdp.errors import InputError
 
@@ -313,7 +313,7 @@ def run_match(
             delays = list(delays_of()) if callable(delays_of) else None
             commands = {}
             decisions = []
-            home_sign = 1.0 if state.game.half == 1 else -1.0  # as SimState.attacks_positive_x
+            home_sign = 1.0 if attacks_positive_x(Side.HOME, state.game.half) else -1.0
             for i, ((k, _), (cmd, ann)) in enumerate(zip(requests, answers, strict=True)):
                 lag = 0 if delays is None else _delay_ticks(delays[i], spec.physics_hz)
                 if lag == 0:

@@ -26,7 +26,7 @@ from soccermdp.domain.frame import Point, Pose, wrap_angle
 from soccermdp.domain.sim import referee as rules
 from soccermdp.domain.sim.noise import PerceptionNoise
 from soccermdp.domain.sim.spec import SimSpec
-from soccermdp.domain.sim.state import SimState
+from soccermdp.domain.sim.state import SimState, attacks_positive_x
 from soccermdp.domain.sim.tick_kernel import seen_poses
 from soccermdp.domain.sim.types import GamePhase, Perception, RobotKey, SeenRobot, Side
 
@@ -168,7 +168,7 @@ class Perceiver:
         n_rob = len(who)
         g = now.game
         side, number = key.side, key.number
-        sign = 1.0 if (side is Side.HOME) == (g.half == 1) else -1.0  # SimState.attacks_positive_x
+        sign = 1.0 if attacks_positive_x(side, g.half) else -1.0
         # one draw per decision: 3 per robot, 4 for the ball, 1 for detection
         z = rng.standard_normal(3 * n_rob + 4) if self._draw else None
         detect = float(rng.random()) if self._detect else 1.0

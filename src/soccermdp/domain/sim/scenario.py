@@ -25,7 +25,7 @@ from soccermdp.domain.frame import Pose, wrap_angle
 from soccermdp.domain.sim import referee as rules
 from soccermdp.domain.sim.engine import to_world_pose
 from soccermdp.domain.sim.spec import MAX_ROBOTS, SimSpec
-from soccermdp.domain.sim.state import BallState, GameState, RobotState, SimState
+from soccermdp.domain.sim.state import BallState, GameState, RobotState, SimState, attacks_positive_x
 from soccermdp.domain.sim.types import GamePhase, RobotKey, Side
 from soccermdp.errors import InputError
 
@@ -143,7 +143,7 @@ def _robots(side: Side, poses: tuple[tuple[int, Pose], ...]) -> list[RobotState]
 def _standard(
     spec: SimSpec, side: Side, half: int, kickoff: Side, initial: bool
 ) -> tuple[tuple[int, Pose], ...]:
-    attacks_pos = (side is Side.HOME) == (half == 1)
+    attacks_pos = attacks_positive_x(side, half)
     poses = rules.initial_poses(spec) if initial else rules.kickoff_poses(spec, side is kickoff)
     return tuple((k + 1, to_world_pose(p, attacks_pos)) for k, p in enumerate(poses))
 
