@@ -77,9 +77,9 @@ def time_team(preset: Preset, make: object, thinks: int) -> list[float]:
     for t in range(thinks):
         for n, b in brains.items():
             p = perception_for(preset, n, t, rng, own_base, opp_base)
-            t0 = time.perf_counter()
+            t0 = time.process_time()  # CPU time: the machine may be shared
             b.think(p)
-            costs.append(time.perf_counter() - t0)
+            costs.append(time.process_time() - t0)
     return costs
 
 
@@ -124,13 +124,17 @@ def main() -> None:
     ap.add_argument("--thinks", type=int, default=200, help="thinks per field player (default 200)")
     ap.add_argument("--sizes", default="spl2009,spl2020,spl2023", help="presets (3, 5, 7 a side)")
     ap.add_argument("--runs", type=int, default=7, help="runs of the kernel table (default 7)")
+    ap.add_argument("--teams", default=None, help="comma-separated teams (default: every registered team)")
     args = ap.parse_args()
     sizes = args.sizes.split(",")
     print(machine())
-    print(f"us per think, median / p99 over {args.thinks} thinks of every home robot")
+    print(f"us of CPU per think, median / p99 over {args.thinks} thinks of every home robot")
     heads = [f"{n} ({PRESETS[n].robots_per_team})" for n in sizes]
     print(f"{'team':16s}" + "".join(f" {h:>18s}" for h in heads))
+    wanted = None if args.teams is None else set(args.teams.split(","))
     for team in list_teams():
+        if wanted is not None and team.name not in wanted:
+            continue
         cells = []
         for name in sizes:
             c = time_team(PRESETS[name], team.make, args.thinks)

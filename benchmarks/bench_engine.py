@@ -79,20 +79,24 @@ class ScriptedChaser:
 
 
 class TimedBrains(LocalBrains):
-    """Local brains that add up the wall time spent thinking (to separate engine and brains)."""
+    """Local brains that add up the wall and CPU time spent thinking (to separate engine and brains)."""
 
     def __init__(self, brains: dict[RobotKey, Brain]) -> None:
         super().__init__(brains)
         self.seconds = 0.0
+        self.cpu = 0.0
 
     def think(self, requests: Sequence[tuple[RobotKey, Perception]]) -> list[tuple[RobotCommand, Annotation]]:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         out = super().think(requests)
         self.seconds += time.perf_counter() - t0
+        self.cpu += time.process_time() - c0
         return out
 
 
-def one_run(args: argparse.Namespace, seed: int) -> tuple[float, float, float, float, float, tuple[int, int]]:
+def one_run(
+    args: argparse.Namespace, seed: int
+) -> tuple[float, float, float, float, float, float, tuple[int, int]]:
     p = preset(args.field)
     spec = sim_spec(p, args.robots)
     config = MatchConfig(spec, noise_profile(args.noise), args.duration, seed)
@@ -122,7 +126,7 @@ def one_run(args: argparse.Namespace, seed: int) -> tuple[float, float, float, f
     wall, cpu, sys_s = time.perf_counter() - t0, time.process_time() - c0, os.times().system - s0
     if tmp is not None:
         Path(tmp.name).unlink()
-    return result.sim_time, wall, cpu, sys_s, pool.seconds, result.score
+    return result.sim_time, wall, cpu, sys_s, pool.seconds, pool.cpu, result.score
 
 
 def machine() -> str:
@@ -167,26 +171,29 @@ def main(argv: list[str] | None = None) -> int:
     warm = argparse.Namespace(**{**vars(args), "duration": 2.0})
     one_run(warm, seed=0)  # not timed: imports, numba compilation, caches
     print(
-        f"{'run':>4} {'sim s':>8} {'wall s':>8} {'cpu s':>7} {'sys s':>6} {'brains s':>9} "
-        f"{'x real (wall)':>14} {'x real (cpu)':>13} {'engine only':>12} {'score':>6}"
+        f"{'run':>4} {'sim s':>8} {'wall s':>8} {'cpu s':>7} {'sys s':>6} {'brains s':>9} {'brains cpu':>10} "
+        f"{'x real (wall)':>14} {'x real (cpu)':>13} {'engine only':>12} {'(cpu)':>6} {'score':>6}"
     )
-    ratios, cpus, engines = [], [], []
+    ratios, cpus, engines, engine_cpus = [], [], [], []
     for i in range(args.runs):
-        sim, wall, cpu, sys_s, brain, score = one_run(args, seed=i + 1)
+        sim, wall, cpu, sys_s, brain, brain_cpu, score = one_run(args, seed=i + 1)
         ratios.append(sim / wall)
         cpus.append(sim / cpu)
         engines.append(sim / max(1e-9, wall - brain))
+        engine_cpus.append(sim / max(1e-9, cpu - brain_cpu))
         print(
-            f"{i + 1:>4} {sim:>8.1f} {wall:>8.2f} {cpu:>7.2f} {sys_s:>6.2f} {brain:>9.2f} "
-            f"{ratios[-1]:>14.0f} {cpus[-1]:>13.0f} {engines[-1]:>12.0f} {score[0]:>3}:{score[1]:<2}"
+            f"{i + 1:>4} {sim:>8.1f} {wall:>8.2f} {cpu:>7.2f} {sys_s:>6.2f} {brain:>9.2f} {brain_cpu:>10.2f} "
+            f"{ratios[-1]:>14.0f} {cpus[-1]:>13.0f} {engines[-1]:>12.0f} {engine_cpus[-1]:>6.0f} "
+            f"{score[0]:>3}:{score[1]:<2}"
         )
     print(
-        f"{'med.':>4} {'':>8} {'':>8} {'':>7} {'':>6} {'':>9} {statistics.median(ratios):>14.0f} "
-        f"{statistics.median(cpus):>13.0f} {statistics.median(engines):>12.0f}"
+        f"{'med.':>4} {'':>8} {'':>8} {'':>7} {'':>6} {'':>9} {'':>10} {statistics.median(ratios):>14.0f} "
+        f"{statistics.median(cpus):>13.0f} {statistics.median(engines):>12.0f} "
+        f"{statistics.median(engine_cpus):>6.0f}"
     )
     print(
         "\nx real = simulated s / wall s; cpu: / process CPU s (sys: the system part of it);"
-        " engine only: wall s minus time in the brains"
+        " engine only: wall s minus time in the brains, (cpu): CPU s minus the brains' CPU s"
     )
     return 0
 
