@@ -1,8 +1,9 @@
 """Tournament throughput: matches per minute for a fixed match length, 1 and 2 local workers.
 
 Run: ``.venv/bin/python benchmarks/bench_tournament.py [duration] [matches]``
-(defaults: 60 s of playing time, 8 matches per pairing).  Each row is a fresh
-round robin of ``mdp``, ``chaser`` and ``priority`` (3 pairings) under the
+(defaults: 60 s of playing time, 8 matches per pairing); ``--field spl2023`` for 7 v 7,
+``--teams a,b,c`` and ``--versus a`` for other teams (default: a round robin of ``mdp``,
+``chaser`` and ``priority``, 3 pairings).  Each row is a fresh tournament under the
 realistic noise, written to a temporary results file, timed from the first
 submission to the last recorded row (pool start-up included).  ``match s``
 is the mean wall time of one match on its worker; the speed-up of 2 workers
@@ -11,10 +12,10 @@ is bounded by the cores the machine really has free.
 
 from __future__ import annotations
 
+import argparse
 import io
 import os
 import platform
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -46,8 +47,12 @@ def machine() -> str:
     )
 
 
-def run(workers: int, duration: float, matches: int) -> tuple[int, float, float]:
-    cfg = TournamentConfig(TEAMS, matches, 1, MatchOptions(duration, "realistic"))
+def run(
+    workers: int, duration: float, matches: int, teams: tuple[str, ...] = TEAMS, field: str = "spl2009",
+    versus: str | None = None,
+) -> tuple[int, float, float]:
+    """(matches played, wall s, mean wall s of a match on its worker)."""
+    cfg = TournamentConfig(teams, matches, 1, MatchOptions(duration, "realistic", field), versus)
     with tempfile.TemporaryDirectory() as d:
         db = Path(d) / "bench.db"
         t0 = time.perf_counter()
@@ -60,21 +65,30 @@ def run(workers: int, duration: float, matches: int) -> tuple[int, float, float]
     return s.played, wall, per_match
 
 
-def main(duration: float = 60.0, matches: int = 8) -> None:
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("duration", nargs="?", type=float, default=60.0, help="playing time per match, s (60)")
+    ap.add_argument("matches", nargs="?", type=int, default=8, help="matches per pairing (8)")
+    ap.add_argument("--field", default="spl2009", help="field preset (spl2009; spl2023: 7 v 7)")
+    ap.add_argument("--teams", default=",".join(TEAMS), help="comma-separated teams (mdp,chaser,priority)")
+    ap.add_argument("--versus", default=None, help="that team against each other team, not a round robin")
+    args = ap.parse_args(argv)
+    teams = tuple(args.teams.split(","))
+    kind = f"{args.versus} against each other team of" if args.versus else "round robin"
     print(f"machine: {machine()}")
-    print(f"round robin {', '.join(TEAMS)}; {matches} matches per pairing of {duration:g} s playing time, "
-          "noise realistic, field spl2009")
+    print(f"{kind} {', '.join(teams)}; {args.matches} matches per pairing of {args.duration:g} s "
+          f"playing time, noise realistic, field {args.field}")
     print()
     print("| workers | matches | wall s | matches/min | match s | speed-up |")
     print("|---:|---:|---:|---:|---:|---:|")
     base = None
     for w in (1, 2):
-        n, wall, per = run(w, duration, matches)
+        n, wall, per = run(w, args.duration, args.matches, teams, args.field, args.versus)
         rate = 60.0 * n / wall
         base = base or rate
         print(f"| {w} | {n} | {wall:.1f} | {rate:.1f} | {per:.2f} | {rate / base:.2f} |", flush=True)
+    print(f"\nload after: {machine().split('load ', 1)[1].split(';', 1)[0]}")
 
 
 if __name__ == "__main__":
-    a = sys.argv[1:]
-    main(float(a[0]) if a else 60.0, int(a[1]) if len(a) > 1 else 8)
+    main()
