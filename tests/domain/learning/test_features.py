@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import cast
 
 import numpy as np
 import pytest
@@ -72,7 +73,7 @@ def test_the_paper_feature_is_log_e_over_d() -> None:
 
 
 def f_opp_time(opp: np.ndarray) -> float:
-    return ref.reach_time((*opp[0, 0], False), 0.0, 0.0, -FIELD.half_length, BODY)
+    return ref.reach_time(cast(ref.Robot, (*opp[0, 0], False)), 0.0, 0.0, -FIELD.half_length, BODY)
 
 
 @settings(max_examples=80, deadline=None)
@@ -143,7 +144,8 @@ def test_the_reach_time_in_numpy_is_the_reference() -> None:
     t, d = ft.reach_times(robots, point, 3.0, BODY)
     for k in range(5):
         for r in range(3):
-            want = ref.reach_time((*robots[k, r], False), point[k, 0], point[k, 1], 3.0, BODY)
+            robot = cast(ref.Robot, (*robots[k, r], False))
+            want = ref.reach_time(robot, point[k, 0], point[k, 1], 3.0, BODY)
             assert t[k, r] == pytest.approx(want, rel=1e-12)
             assert d[k, r] == pytest.approx(math.hypot(*(point[k] - robots[k, r, :2])))
 
