@@ -97,6 +97,22 @@ def _time(
     return min(omni, turn_first)
 
 
+@njit(cache=True, inline="always")
+def _omni(
+    zx: float, zy: float, px: float, py: float, c: float, s: float, inv_f: float, inv_b: float, inv_s: float
+) -> float:
+    """The omnidirectional walk of :func:`_time` alone (the same arithmetic): an upper bound
+    of the arrival time, without its arctangent."""
+    rx = zx - px
+    ry = zy - py
+    ahead = rx * c + ry * s
+    left = ry * c - rx * s
+    inv_vx = inv_b + (1.0 if ahead >= 0.0 else 0.0) * (inv_f - inv_b)
+    ax = ahead * inv_vx
+    ay = left * inv_s
+    return math.sqrt(ax * ax + ay * ay)
+
+
 @njit(cache=True)
 def _pick(
     samples: np.ndarray, poses: np.ndarray, is_opp: np.ndarray, index: int, bx: float, by: float,
@@ -108,7 +124,10 @@ def _pick(
     One pass over the samples without (robots, samples) temporaries: a sample leaves the
     region as soon as another robot is found to reach it first, trying first the robot that
     took the previous (neighbouring) sample, so most samples cost one or two arrival times
-    instead of one per robot (what made the numpy version 2.6 ms a think at 7 v 7).
+    instead of one per robot (what made the numpy version 2.6 ms a think at 7 v 7).  Where
+    another robot's omnidirectional walk (:func:`_omni`, at least its arrival time) already
+    settles a comparison, its arrival time is not computed: the same decisions, without most
+    arctangents.
     ``speeds``: 1/max_forward, 1/max_backward, 1/max_sideways, 1/max_turn.
     """
     inv_f, inv_b, inv_s, inv_turn = speeds[0], speeds[1], speeds[2], speeds[3]
@@ -128,10 +147,12 @@ def _pick(
         zx, zy = samples[k, 0], samples[k, 1]
         others = math.inf
         if last >= 0:
-            t_last = _time(
-                zx, zy, poses[last, 0], poses[last, 1], cs[last], sn[last], inv_f, inv_b, inv_s, inv_turn
-            )
-            if t_last < math.sqrt((zx - px) ** 2 + (zy - py) ** 2) * inv_fastest:
+            bound = math.sqrt((zx - px) ** 2 + (zy - py) ** 2) * inv_fastest
+            lx, ly, lc, ls = poses[last, 0], poses[last, 1], cs[last], sn[last]
+            if _omni(zx, zy, lx, ly, lc, ls, inv_f, inv_b, inv_s) < bound:
+                continue  # t_last <= omni < bound: what the test below would find
+            t_last = _time(zx, zy, lx, ly, lc, ls, inv_f, inv_b, inv_s, inv_turn)
+            if t_last < bound:
                 continue
             others = t_last
         t_me = _time(zx, zy, px, py, pc, ps, inv_f, inv_b, inv_s, inv_turn)
@@ -141,6 +162,10 @@ def _pick(
         for j in range(n):
             if j == index or j == last:  # noqa: SIM109  (numba compiles plain comparisons)
                 continue
+            if _omni(zx, zy, poses[j, 0], poses[j, 1], cs[j], sn[j], inv_f, inv_b, inv_s) < t_me:
+                mine = False  # tj <= omni < t_me: what the test below would find
+                last = j
+                break
             tj = _time(zx, zy, poses[j, 0], poses[j, 1], cs[j], sn[j], inv_f, inv_b, inv_s, inv_turn)
             if tj < t_me or (tj == t_me and j < index):  # argmin: the first minimum wins
                 mine = False
