@@ -158,6 +158,30 @@ def test_bad_scenarios(
     assert "bad.json" in err
 
 
+_FOUR_HOME = [
+    {"number": 1, "pose": [-2.7, 0.0, 0.0]}, {"number": 2, "pose": [0.2, 0.2, 0.0]},
+    {"number": 3, "pose": [-1.2, 0.9, 0.0]}, {"number": 4, "pose": [-1.0, -0.9, 0.0]},
+]
+
+
+@pytest.mark.parametrize(
+    ("scenario", "extra", "needle"),
+    [
+        # regression: more robots than --robots gives the team played on, all of them
+        ({"ball": [0.5, 0.2], "home": _FOUR_HOME}, ["--robots", "2"], "home: 4 robots, but a team has 2"),
+        ({"ball": [0.5, 0.2], "away": _FOUR_HOME[:2]}, ["--robots", "1"], "away: 2 robots, but a team has 1"),
+    ],
+)
+def test_a_scenario_with_more_robots_than_the_team_is_refused(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path, scenario: object, extra: list[str], needle: str
+) -> None:
+    code, out, err = run([*BASE, "--scenario", write(tmp_path, scenario), *extra], capsys)
+    assert code == 2
+    assert out == ""
+    assert len(err.strip().splitlines()) == 1, err
+    assert needle in err
+
+
 def test_invalid_json_scenario(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     p = tmp_path / "broken.json"
     p.write_text("{ball: ")

@@ -8,6 +8,7 @@ import pytest
 
 from soccermdp.domain.config import PRESETS
 from soccermdp.domain.frame import Point, Pose
+from soccermdp.domain.sim.spec import MAX_ROBOTS
 from soccermdp.domain.sim.types import STAND, BodySpec, GamePhase
 from soccermdp.domain.skills.formation import kickoff_pose, set_play
 from tests.domain.skills.kinematic import Body, perception
@@ -17,9 +18,11 @@ SPEC = BodySpec()
 
 @pytest.mark.parametrize("name", sorted(PRESETS))
 @pytest.mark.parametrize("ours", [True, False])
-def test_kickoff_poses_are_legal(name: str, ours: bool) -> None:
+@pytest.mark.parametrize("full", [False, True])
+def test_kickoff_poses_are_legal(name: str, ours: bool, full: bool) -> None:
+    """The preset's team, and the largest team ``--robots`` accepts (every field holds it)."""
     field = PRESETS[name].field
-    n = PRESETS[name].robots_per_team
+    n = MAX_ROBOTS if full else PRESETS[name].robots_per_team
     poses = [kickoff_pose(k, field, ours) for k in range(1, n + 1)]
     r = field.centre_circle_radius
     for k, p in enumerate(poses, start=1):

@@ -194,6 +194,9 @@ def scenario_state(spec: SimSpec, scenario: Scenario, duration: float) -> SimSta
     robots: list[RobotState] = []
     for side, team in ((Side.HOME, scenario.home), (Side.AWAY, scenario.away)):
         poses = team if team is not None else _standard(spec, side, half, scenario.kickoff, False)
+        n = spec.robots_per_team
+        if len(poses) > n:
+            raise InputError(side.value, f"{len(poses)} robots, but a team has {n} (--robots)")
         seen: set[int] = set()
         for num, p in poses:
             key = f"{side.value}[number {num}]"
