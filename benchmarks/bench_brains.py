@@ -78,9 +78,9 @@ def time_team(preset: Preset, make: object, thinks: int) -> list[float]:
     for t in range(thinks):
         for n, b in brains.items():
             p = perception_for(preset, n, t, rng, own_base, opp_base)
-            t0 = time.perf_counter()
+            t0 = time.process_time()  # CPU time: the machine may be shared
             b.think(p)
-            costs.append(time.perf_counter() - t0)
+            costs.append(time.process_time() - t0)
     return costs
 
 
@@ -131,7 +131,7 @@ def main() -> None:
     sizes = args.sizes.split(",")
     teams = [get_team(n) for n in args.teams.split(",")] if args.teams else list_teams()
     print(machine())
-    print(f"us per think, median / p99 over {args.thinks} thinks of every home robot")
+    print(f"us of CPU per think, median / p99 over {args.thinks} thinks of every home robot")
     heads = [f"{n} ({PRESETS[n].robots_per_team})" for n in sizes]
     print(f"{'team':16s}" + "".join(f" {h:>18s}" for h in heads))
     for team in teams:

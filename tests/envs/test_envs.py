@@ -83,8 +83,8 @@ def test_the_still_opponent_stands() -> None:
     env: Any = gymnasium.make(envs.TEAM_ENV_ID, opponent="soccermdp.envs.team:still").unwrapped
     env.reset(seed=1)
     start = [(r.x, r.y, r.theta) for r in env.core.state.robots[3:]]
-    for _ in range(20):
-        env.step(env.action_space.sample())
+    for _ in range(20):  # HOME stands too: nobody pushes them
+        env.step(np.zeros(env.action_space.shape, dtype=np.float32))
     assert all(r.command == STAND for r in env.core.state.robots[3:])
     assert [(r.x, r.y, r.theta) for r in env.core.state.robots[3:]] == start
 

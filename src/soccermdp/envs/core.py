@@ -222,7 +222,7 @@ class MatchCore:
     def home_potential(self, state: SimState) -> float:
         """Phi of HOME in its own frame (the world frame in the first half); AWAY's is its negation."""
         assert self.potential is not None
-        sign = 1.0 if state.game.half == 1 else -1.0
+        sign = 1.0 if state.home_attacks_positive_x() else -1.0
         n = self.n
         xy = np.array([(r.x, r.y) for r in state.robots], dtype=np.float64).reshape(2 * n, 2) * sign
         b = state.ball
@@ -270,7 +270,7 @@ class MatchCore:
             bodies, rob, ticks = made
             kicking = self._not_kicking if not any(ticks) else np.array(ticks, dtype=np.int64)
         out = np.empty(self._obs_shape, dtype=np.float32)
-        flip = 1.0 if s.game.half == 1 else -1.0
+        flip = 1.0 if s.home_attacks_positive_x() else -1.0
         left = 1.0 - self.steps / self.max_steps  # _time_left(), inline
         if left < 0.0:
             left = 0.0
