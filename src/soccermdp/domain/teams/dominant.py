@@ -85,14 +85,11 @@ def _time(
     inv_f: float, inv_b: float, inv_s: float, inv_turn: float,
 ) -> float:
     """:func:`arrival_times` for one robot and one sample, the same arithmetic."""
+    omni = _omni(zx, zy, px, py, c, s, inv_f, inv_b, inv_s)
     rx = zx - px
     ry = zy - py
     ahead = rx * c + ry * s
     left = ry * c - rx * s
-    inv_vx = inv_b + (1.0 if ahead >= 0.0 else 0.0) * (inv_f - inv_b)
-    ax = ahead * inv_vx
-    ay = left * inv_s
-    omni = math.sqrt(ax * ax + ay * ay)
     turn_first = math.atan2(abs(left), ahead) * inv_turn + math.sqrt(rx * rx + ry * ry) * inv_f
     return min(omni, turn_first)
 
