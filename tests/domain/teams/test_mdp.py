@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from soccermdp.domain.config import PRESETS
 from soccermdp.domain.decision import Decision, decide
@@ -14,7 +15,15 @@ from soccermdp.domain.sim.types import BodySpec, Perception
 from soccermdp.domain.situation import RobotState, Situation
 from soccermdp.domain.skills.kick import kick_pose
 from soccermdp.domain.skills.motion import to_world
-from soccermdp.domain.teams.mdp import COMMIT_Q, MdpBrain, MdpVariant, make_mdp
+from soccermdp.domain.teams.mdp import (
+    COMMIT_Q,
+    BisectorGuard,
+    FormationPositioning,
+    GoalCentreKick,
+    MdpBrain,
+    MdpVariant,
+    make_mdp,
+)
 from tests.domain.skills.kinematic import Body, perception
 
 PRESET = PRESETS["spl2009"]
@@ -186,9 +195,7 @@ def test_lone_goalie_acts_as_before() -> None:
 
 
 def _brain(variant: MdpVariant) -> MdpBrain:
-    brain = MdpBrain(2, PRESET, np.random.default_rng(0), SPEC)
-    brain.variant = variant
-    return brain
+    return MdpBrain(2, PRESET, np.random.default_rng(0), SPEC, variant)
 
 
 def test_commitment_keeps_the_kick_through_a_jittered_world_while_q_is_close() -> None:
@@ -245,9 +252,7 @@ def test_commitment_ends_when_the_ball_moved() -> None:
 
 
 def _bisector_brain(number: int) -> MdpBrain:
-    brain = make_mdp(number, PRESET, np.random.default_rng(0))
-    brain.variant = MdpVariant(goalie="bisector")
-    return brain
+    return MdpBrain(number, PRESET, np.random.default_rng(0), SPEC, MdpVariant(goalie=BisectorGuard()))
 
 
 def test_bisector_goalie_guards_at_bhumans_pose_whether_or_not_it_decides() -> None:
@@ -276,10 +281,27 @@ def test_bisector_goalie_guards_at_bhumans_pose_whether_or_not_it_decides() -> N
         assert ann.positioning_target.distance_to(goalie_pose(PRESET.field, ball).point) < 1e-12
 
 
-def test_an_unknown_goalie_variant_is_refused_by_name() -> None:
-    import pytest
-
+@pytest.mark.parametrize("key", ["goalie", "kicking", "positioning"])
+def test_a_behaviour_that_is_not_a_strategy_object_is_refused_by_name(key: str) -> None:
+    """The old string spellings ("bisector", "chaser", "formation") are not strategies."""
     from soccermdp.errors import InputError
 
-    with pytest.raises(InputError, match="goalie"):
-        MdpVariant(goalie="sweeper")
+    with pytest.raises(InputError, match=key):
+        MdpVariant(**{key: "bisector"})  # type: ignore[arg-type]
+
+
+def test_the_variant_is_given_at_construction_and_picks_the_behaviour() -> None:
+    """The same world: the chaser's kick and the formation differ from the paper's behaviour."""
+    own = dict(OWN)
+    paper = MdpBrain(2, PRESET, np.random.default_rng(0), SPEC)
+    chaser = MdpBrain(2, PRESET, np.random.default_rng(0), SPEC, MdpVariant(kicking=GoalCentreKick()))
+    assert paper.variant == MdpVariant()
+    assert chaser.variant.kicking == GoalCentreKick()
+    _, a = paper.think(_view(own, 2, BALL))
+    _, b = chaser.think(_view(own, 2, BALL))
+    assert (a.role, a.mode) == ("K", "kick")
+    assert (b.role, b.mode) == ("K", "shoot")
+    variant = MdpVariant(positioning=FormationPositioning())
+    formation = MdpBrain(3, PRESET, np.random.default_rng(0), SPEC, variant)
+    _, c = formation.think(_view(own, 3, BALL))
+    assert (c.role, c.mode) == ("P", "formation")

@@ -25,10 +25,11 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from soccermdp.domain.config import Preset
+from soccermdp.domain.config import FieldSpec, Preset
 from soccermdp.domain.decision import Decision, DecisionMaker
 from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point, Pose
@@ -128,14 +129,115 @@ def situation_of(perception: Perception, preset: Preset, ball: Point) -> Situati
     return Situation.trusted(f, preset.decision, ball, own, opp, preset.robot_speed, own_xy, opp_xy)
 
 
+@runtime_checkable
+class KickerStrategy(Protocol):
+    """What the team's kicker does with a decision."""
+
+    def act(
+        self, brain: MdpBrain, perception: Perception, d: Decision, opp_kick: KickCandidate
+    ) -> tuple[RobotCommand, Annotation]: ...
+
+
+@runtime_checkable
+class PositioningStrategy(Protocol):
+    """Where a positioning robot goes; None when it has no target (it then acts as the goalie does)."""
+
+    def act(
+        self, brain: MdpBrain, perception: Perception, d: Decision, best: KickCandidate,
+        opp_kick: KickCandidate,
+    ) -> tuple[RobotCommand, Annotation] | None: ...
+
+
+@runtime_checkable
+class GuardStrategy(Protocol):
+    """Where the goalie guards; None: the shared skill's arc."""
+
+    def pose(self, field: FieldSpec, ball: Point) -> Pose | None: ...
+
+
+@dataclass(frozen=True, slots=True)
+class DecisionCoreKick:
+    """The paper's kicking decision: the core's best kick, kept while it stays as good."""
+
+    def act(
+        self, brain: MdpBrain, perception: Perception, d: Decision, opp_kick: KickCandidate
+    ) -> tuple[RobotCommand, Annotation]:
+        kick = d.kicks.kick(brain._chosen(d))
+        cmd = approach_and_kick(perception, brain.body, d.kicks.ball, kick.angle, kick.distance)
+        chosen = KickCandidate(kick.target, kick.q)
+        return cmd, Annotation("K", _candidates(d), chosen, opp_kick, mode="kick", value=value_grid(d))
+
+
+@dataclass(frozen=True, slots=True)
+class GoalCentreKick:
+    """The chaser's kicking (an ablation): shoot at the goal centre with the longest kick."""
+
+    def act(
+        self, brain: MdpBrain, perception: Perception, d: Decision, opp_kick: KickCandidate
+    ) -> tuple[RobotCommand, Annotation]:
+        cmd, ann = shoot(perception, brain.body, brain.field, d.kicks.ball, brain.max_kick)
+        return cmd, replace(ann, opponent_kick=opp_kick, mode="shoot", value=value_grid(d))
+
+
+@dataclass(frozen=True, slots=True)
+class Eq19Positioning:
+    """The paper's positioning: walk to the robot's eq. 19 target, facing the ball."""
+
+    def act(
+        self, brain: MdpBrain, perception: Perception, d: Decision, best: KickCandidate,
+        opp_kick: KickCandidate,
+    ) -> tuple[RobotCommand, Annotation] | None:
+        choice = d.positioning.get(perception.me.number)
+        if choice is None:
+            return None
+        b, t = d.kicks.ball, choice.target
+        cmd = go_to(perception, brain.body, Pose(t.x, t.y, math.atan2(b.y - t.y, b.x - t.x)))
+        return cmd, Annotation("P", (), best, opp_kick, t, choice.mode, value=value_grid(d))
+
+
+@dataclass(frozen=True, slots=True)
+class FormationPositioning:
+    """The priority team's ball-following formation (an ablation of eq. 19)."""
+
+    def act(
+        self, brain: MdpBrain, perception: Perception, d: Decision, best: KickCandidate,
+        opp_kick: KickCandidate,
+    ) -> tuple[RobotCommand, Annotation] | None:
+        me, b = perception.me.number, d.kicks.ball
+        others = sorted(r.id for r in d.situation.own if d.roles.by_id.get(r.id) is Role.POSITIONING)
+        t = formation_target(brain.field, b, others.index(me) if me in others else 0)
+        cmd = go_to(perception, brain.body, Pose(t.x, t.y, math.atan2(b.y - t.y, b.x - t.x)))
+        return cmd, Annotation("P", (), best, opp_kick, t, "formation", value=value_grid(d))
+
+
+@dataclass(frozen=True, slots=True)
+class ArcGuard:
+    """The shared goalie skill: on the ball-to-goal-centre line, 0.35 m out."""
+
+    def pose(self, field: FieldSpec, ball: Point) -> Pose | None:
+        return None
+
+
+@dataclass(frozen=True, slots=True)
+class BisectorGuard:
+    """B-Human's goalkeeper: on the bisector of the posts' angle at the ball, as far out as
+    covers that angle with its reach (:func:`~soccermdp.domain.teams.bhuman.goalie_pose`)."""
+
+    def pose(self, field: FieldSpec, ball: Point) -> Pose | None:
+        return goalie_pose(field, ball)
+
+
 @dataclass(frozen=True, slots=True)
 class MdpVariant:
-    """Which parts of the paper's framework the team uses (ablations switch one off)."""
+    """Which parts of the paper's framework the team uses (ablations switch one off).
 
-    #: "eq19": the paper's positioning; "formation": the priority team's ball-following formation.
-    positioning: str = "eq19"
-    #: "mdp": the kicking decision; "chaser": shoot at the goal centre with the longest kick.
-    kicking: str = "mdp"
+    The behaviours are strategy objects, given to the brain when it is made.
+    """
+
+    #: Eq19Positioning(): the paper's; FormationPositioning(): the priority team's formation.
+    positioning: PositioningStrategy = Eq19Positioning()
+    #: DecisionCoreKick(): the kicking decision; GoalCentreKick(): shoot at the goal centre.
+    kicking: KickerStrategy = DecisionCoreKick()
     #: The kicker keeps its chosen kick while its Q is within this of the best one ...
     commit_q: float = COMMIT_Q
     #: ... and the ball has moved less than this (m) since it was chosen.
@@ -146,34 +248,55 @@ class MdpVariant:
     #: ... and its P(GOAL) of a shot from each cell in the MDP's goal transition, instead of
     #: MODEL.md's certain goal (only with ``learned``).
     learned_shots: bool = False
-    #: Where the goalie guards: "arc" (the shared skill: on the ball-to-goal-centre line, 0.35 m
-    #: out) or "bisector" (B-Human's goalkeeper: on the bisector of the posts' angle at the ball,
-    #: as far out as covers that angle with its reach; :func:`~soccermdp.domain.teams.bhuman.goalie_pose`).
-    goalie: str = "arc"
+    #: Where the goalie guards: ArcGuard() (the shared skill) or BisectorGuard() (B-Human's).
+    goalie: GuardStrategy = ArcGuard()
 
     def __post_init__(self) -> None:
         for key in ("commit_q", "commit_ball"):
             v = getattr(self, key)
             if not math.isfinite(v) or v < 0.0:
                 raise InputError(key, f"must be a finite number >= 0, got {v!r}")
-        if self.goalie not in ("arc", "bisector"):
-            raise InputError("goalie", f"must be 'arc' or 'bisector', got {self.goalie!r}")
+        for key, kind, known in (
+            ("positioning", PositioningStrategy, "Eq19Positioning, FormationPositioning"),
+            ("kicking", KickerStrategy, "DecisionCoreKick, GoalCentreKick"),
+            ("goalie", GuardStrategy, "ArcGuard, BisectorGuard"),
+        ):
+            v = getattr(self, key)
+            if not isinstance(v, kind):
+                raise InputError(key, f"must be a strategy object ({known}), got {v!r}")
+
+
+#: The paper's team.
+PAPER = MdpVariant()
 
 
 class MdpBrain(TeamBrain):
-    variant = MdpVariant()
-
-    def __init__(self, number: int, preset: Preset, rng: np.random.Generator, body: BodySpec) -> None:
+    def __init__(
+        self,
+        number: int,
+        preset: Preset,
+        rng: np.random.Generator,
+        body: BodySpec,
+        variant: MdpVariant = PAPER,
+    ) -> None:
         super().__init__(number, preset, rng, body)
-        self.maker = DecisionMaker()
+        self.variant = variant
+        if variant.learned:
+            from soccermdp.domain.learning.default import default_model
+
+            self.maker = DecisionMaker(model=default_model(), shots=variant.learned_shots)
+        else:
+            self.maker = DecisionMaker()
         self._commit: tuple[int, Point] | None = None  # (kick index, ball when chosen)
         self.last_decision: Decision | None = None
 
     def play(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
         on_field = clamp_ball(self.field, ball)  # the ball as the core sees it
+        guard = self.variant.goalie
         if self._guarding(perception, on_field):
             act = keep_goal(
-                perception, self.body, self.field, on_field, None, self.max_kick, guard=self._guard(on_field)
+                perception, self.body, self.field, on_field, None, self.max_kick,
+                guard=guard.pose(self.field, on_field),
             )
             return act.command, Annotation("G", positioning_target=act.target, mode="guard")
         me = perception.me.number
@@ -188,30 +311,18 @@ class MdpBrain(TeamBrain):
         role = d.roles.by_id.get(me, Role.POSITIONING)
         best = _candidate(ev.targets, ev.q_us, ev.best)
         opp_kick = _candidate(ev.targets, ev.q_them, ev.worst)
-        if role is Role.KICKER and self.variant.kicking == "chaser":
-            cmd, ann = shoot(perception, self.body, self.field, b, self.max_kick)
-            return cmd, replace(ann, opponent_kick=opp_kick, mode="shoot", value=value_grid(d))
         if role is Role.KICKER:
-            k = self._chosen(d)
-            kick = ev.kick(k)
-            cmd = approach_and_kick(perception, self.body, b, kick.angle, kick.distance)
-            chosen = KickCandidate(kick.target, kick.q)
-            return cmd, Annotation("K", _candidates(d), chosen, opp_kick, mode="kick", value=value_grid(d))
+            return self.variant.kicking.act(self, perception, d, opp_kick)
         self._commit = None
-        if role is Role.POSITIONING and self.variant.positioning == "formation":
-            others = sorted(r.id for r in d.situation.own if d.roles.by_id.get(r.id) is Role.POSITIONING)
-            t = formation_target(self.field, b, others.index(me) if me in others else 0)
-            cmd = go_to(perception, self.body, Pose(t.x, t.y, math.atan2(b.y - t.y, b.x - t.x)))
-            return cmd, Annotation("P", (), best, opp_kick, t, "formation", value=value_grid(d))
-        if role is Role.POSITIONING and me in d.positioning:
-            choice = d.positioning[me]
-            t = choice.target
-            heading = math.atan2(b.y - t.y, b.x - t.x)
-            cmd = go_to(perception, self.body, Pose(t.x, t.y, heading))
-            return cmd, Annotation("P", (), best, opp_kick, t, choice.mode, value=value_grid(d))
+        if role is Role.POSITIONING:
+            moved = self.variant.positioning.act(self, perception, d, best, opp_kick)
+            if moved is not None:
+                return moved
         top = ev.best_kick
         clear = (top.angle, top.distance)
-        act = keep_goal(perception, self.body, self.field, b, clear, self.max_kick, guard=self._guard(b))
+        act = keep_goal(
+            perception, self.body, self.field, b, clear, self.max_kick, guard=guard.pose(self.field, b)
+        )
         if act.clearing:
             return act.command, Annotation(
                 "G",
@@ -223,12 +334,6 @@ class MdpBrain(TeamBrain):
                 value_grid(d),
             )
         return act.command, Annotation("G", (), best, opp_kick, act.target, "guard", value_grid(d))
-
-    def _guard(self, ball: Point) -> Pose | None:
-        """The goalie's guarding pose for the variant (None: the shared skill's arc)."""
-        if self.variant.goalie == "bisector":
-            return goalie_pose(self.field, ball)
-        return None
 
     def _guarding(self, perception: Perception, ball: Point) -> bool:
         """A goalie that will not clear acts on nothing the decision core says: it skips it.
@@ -283,12 +388,6 @@ def mdp_variant(
         p = preset
         if decision:
             p = replace(preset, decision=replace(preset.decision, **decision))  # type: ignore[arg-type]
-        brain = MdpBrain(number, p, rng, body or p.body)
-        brain.variant = variant
-        if variant.learned:
-            from soccermdp.domain.learning.default import default_model
-
-            brain.maker = DecisionMaker(model=default_model(), shots=variant.learned_shots)
-        return brain
+        return MdpBrain(number, p, rng, body or p.body, variant)
 
     return make

@@ -10,7 +10,14 @@ from soccermdp.domain.teams.chaser import make_chaser
 from soccermdp.domain.teams.compact import make_compact
 from soccermdp.domain.teams.dominant import make_dominant
 from soccermdp.domain.teams.helios import make_helios
-from soccermdp.domain.teams.mdp import MdpVariant, make_mdp, mdp_variant
+from soccermdp.domain.teams.mdp import (
+    BisectorGuard,
+    FormationPositioning,
+    GoalCentreKick,
+    MdpVariant,
+    make_mdp,
+    mdp_variant,
+)
 from soccermdp.domain.teams.naodevils import make_naodevils
 from soccermdp.domain.teams.pressing import make_pressing
 from soccermdp.domain.teams.priority import make_priority
@@ -133,7 +140,9 @@ _TEAMS: tuple[TeamSpec, ...] = (
         "mdp-keeper",
         "mdp-support whose goalie guards like B-Human's: on the bisector of the posts' angle at the"
         " ball, as far out as covers it with its reach",
-        mdp_variant(MdpVariant(goalie="bisector"), {"align_time": ALIGN_TIME, "support_when_flat": True}),
+        mdp_variant(
+            MdpVariant(goalie=BisectorGuard()), {"align_time": ALIGN_TIME, "support_when_flat": True}
+        ),
     ),
     TeamSpec(
         "mdp-intercept",
@@ -151,7 +160,7 @@ _TEAMS: tuple[TeamSpec, ...] = (
         "mdp-keeper-intercept",
         "mdp-keeper (B-Human's bisector goalie) whose kicks can be intercepted as mdp-intercept's",
         mdp_variant(
-            MdpVariant(goalie="bisector"),
+            MdpVariant(goalie=BisectorGuard()),
             {
                 "align_time": ALIGN_TIME, "support_when_flat": True,
                 "block_radius": INTERCEPT_RADIUS, "intercept_speed": INTERCEPT_SPEED,
@@ -163,7 +172,7 @@ _TEAMS: tuple[TeamSpec, ...] = (
         "mdp-keeper whose shots must beat the goalkeeper: the other team's goalie alone intercepts,"
         " as in mdp-intercept (body + ball radius, walking speed while the ball rolls)",
         mdp_variant(
-            MdpVariant(goalie="bisector"),
+            MdpVariant(goalie=BisectorGuard()),
             {
                 "align_time": ALIGN_TIME, "support_when_flat": True, "block_radius": INTERCEPT_RADIUS,
                 "intercept_speed": INTERCEPT_SPEED, "block_goalie_only": True,
@@ -186,7 +195,7 @@ _TEAMS: tuple[TeamSpec, ...] = (
     TeamSpec(
         "mdp-formation",
         "ablation: mdp with the priority team's formation instead of eq. 19",
-        mdp_variant(MdpVariant(positioning="formation")),
+        mdp_variant(MdpVariant(positioning=FormationPositioning())),
     ),
     TeamSpec(
         "mdp-noopp",
@@ -196,7 +205,7 @@ _TEAMS: tuple[TeamSpec, ...] = (
     TeamSpec(
         "mdp-chaserkick",
         "ablation: mdp with the chaser's kicking (shoot at the goal centre)",
-        mdp_variant(MdpVariant(kicking="chaser")),
+        mdp_variant(MdpVariant(kicking=GoalCentreKick())),
     ),
     # the opponent pool (docs/teams.md, "Opponent pool"): split before the teams existed
     TeamSpec(
