@@ -31,7 +31,7 @@ from soccermdp.domain.sim.match import MatchStreams, match_streams, placement_rn
 from soccermdp.domain.sim.noise import NoiseProfile, noise_profile
 from soccermdp.domain.sim.perception import BallMemory, Perceiver
 from soccermdp.domain.sim.scenario import Scenario, placed, scenario_state
-from soccermdp.domain.sim.spec import MAX_ROBOTS, SimSpec, sim_spec
+from soccermdp.domain.sim.spec import SimSpec, check_robots, sim_spec
 from soccermdp.domain.sim.state import SimState
 from soccermdp.domain.sim.types import KickCommand, Perception, RobotCommand, RobotKey, Side
 from soccermdp.envs.observe import observe
@@ -71,8 +71,8 @@ class EnvConfig:
             raise InputError("gamma", f"must lie in (0, 1], got {self.gamma!r}")
         if not math.isfinite(self.placement) or not 0.0 <= self.placement <= 0.5:
             raise InputError("placement", f"must be in [0, 0.5] m, got {self.placement!r}")
-        if self.robots is not None and not 1 <= self.robots <= MAX_ROBOTS:
-            raise InputError("robots", f"must be between 1 and {MAX_ROBOTS}, got {self.robots}")
+        if self.robots is not None:
+            check_robots(self.robots)
         if self.kickoff not in ("home", "away", "alternate"):
             raise InputError("kickoff", f"expected home, away or alternate, got {self.kickoff!r}")
         preset(self.field, "field")

@@ -28,7 +28,7 @@ from soccermdp.domain.sim.noise import PerceptionNoise
 from soccermdp.domain.sim.spec import SimSpec
 from soccermdp.domain.sim.state import SimState, attacks_positive_x
 from soccermdp.domain.sim.tick_kernel import seen_poses
-from soccermdp.domain.sim.types import GamePhase, Perception, RobotKey, SeenRobot, Side
+from soccermdp.domain.sim.types import GOALIE_NUMBER, GamePhase, Perception, RobotKey, SeenRobot, Side
 
 _ORIGIN = Point(0.0, 0.0)
 
@@ -135,7 +135,7 @@ class Perceiver:
         if last is not None and len(last.keys) == len(keys) and all(map(operator.is_, last.keys, keys)):
             who, index = last.who, last.index  # the same robots as at the last instant
         else:
-            who = [(k.number, k.side, k.number == 1) for k in keys]
+            who = [(k.number, k.side, k.number == GOALIE_NUMBER) for k in keys]
             index = {id(k): i for i, k in enumerate(keys)}
         array = np.array([xs, ys, ths], dtype=np.float64) if self._noisy else _NO_ARRAY
         t = _Truth(now, xs, ys, ths, ball, {}, who, keys, index, array)
