@@ -30,6 +30,13 @@ STRAIGHT_ON = 1e-9
 
 
 @njit(cache=True, inline="always")
+def kick_index(a: int, s: int, ns: int) -> int:
+    """Kick k of the kick set: angle ``a``, distance ``s`` of ``ns`` (angle-major; the one place
+    the order is written, read back by ``KickEvaluation.kick`` with ``divmod(k, ns)``)."""
+    return a * ns + s
+
+
+@njit(cache=True, inline="always")
 def _axis(f: float, n: int) -> tuple[int, float]:
     """Lower neighbour index and weight of fractional cell coordinate ``f``."""
     r = round(f)
@@ -153,7 +160,7 @@ def kick_values(
         c = math.cos(thetas[a])
         s = math.sin(thetas[a])
         for si in range(ns):
-            k = a * ns + si
+            k = kick_index(a, si, ns)
             tx = bx + dists[si] * c
             ty = by + dists[si] * s
             tgt[k, 0] = tx
@@ -511,7 +518,7 @@ def aligned_q(
         tau = align_time * turn if turn >= STRAIGHT_ON else 0.0
         keep = t_opp / (t_opp + tau) if tau > 0.0 else 1.0
         for s in range(ns):
-            k = a * ns + s
+            k = kick_index(a, s, ns)
             out[k] = keep * q_us[k] + (1.0 - keep) * theirs
     best, _ = extreme_kicks(out, q_them, ns, dists)
     return out, best

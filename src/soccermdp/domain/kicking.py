@@ -58,9 +58,10 @@ class KickEvaluation:
         na = self.angles.shape[0]
         ns = self.distances.shape[0]
         assert 0 <= k < na * ns
+        a, si = divmod(k, ns)  # kernels.kick_index's order
         return Kick(
-            angle=float(self.angles[k // ns]),
-            distance=float(self.distances[k % ns]),
+            angle=float(self.angles[a]),
+            distance=float(self.distances[si]),
             target=Point(float(self.targets[k, 0]), float(self.targets[k, 1])),
             q=float(self.q_us[k] if ours else self.q_them[k]),
             outcome=_OUTCOMES[int(self.outcomes[k])],

@@ -33,7 +33,7 @@ import numpy as np
 from numba import njit
 
 from soccermdp.domain.config import FieldSpec
-from soccermdp.domain.kernels import interp
+from soccermdp.domain.kernels import interp, kick_index
 from soccermdp.domain.outcome import Outcome
 
 #: Log-ratio features are clipped to +-this (p = sigmoid(30) = 1 - 1e-13 at the paper's d = 0).
@@ -573,7 +573,7 @@ def kick_table_kernel(
     z = np.empty(4)
     for a in range(na):
         for si in range(ns):
-            k = a * ns + si
+            k = kick_index(a, si, ns)
             dist = dists[si]
             tx, ty, ex, ey, c = _geometry1(bx, by, angles[a], dist, hl, hw, hg)
             targets[k, 0] = tx
