@@ -4,10 +4,11 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 
 from soccermdp.domain import kernels
 from soccermdp.domain.decision import DecisionMaker, decide
@@ -16,6 +17,7 @@ from soccermdp.domain.grid import grid_for
 from soccermdp.domain.learning import decision as ld
 from soccermdp.domain.learning.model import LearnedModel
 from soccermdp.domain.learning.samples import KickOutcome, KickSamples, PossessionSamples
+from soccermdp.domain.positioning import position_in_team
 from soccermdp.domain.situation import Situation
 from tests import strategies as strat
 from tests.domain.learning.strategies import make_kicks, make_poss, mirror
@@ -49,8 +51,22 @@ def _poss(
     )
 
 
+#: Regression (a local Hypothesis draw): every robot on one spot, so the opponents' kicks at
+#: angles 2 and 3 tie exactly; the learned path broke the tie the other way (its Q agree to
+#: 1e-17), and eq. 19 weighed another x_min: positioning Q 0.3798 against 0.3940.  A tie broken
+#: otherwise is not a disagreement: the positioning is then compared for the same two kicks.
+TIED_KICKS = strat.Case(
+    strat.FieldCase(6.25, 4.0, 2.0),
+    strat.ParamsCase(1.0, 0.9, (1.953125, 3.90625), 5, 0.0),
+    (0.0, 0.0),
+    (strat.RobotCase(0, 0.0, 0.5), strat.RobotCase(1, 0.0, 0.5)),
+    (strat.RobotCase(0, 0.0, 0.5),),
+)
+
+
 @settings(max_examples=60, deadline=None)
 @given(strat.situations(max_nx=12, max_ny=8))
+@example(TIED_KICKS)
 def test_the_paper_model_reproduces_the_papers_decision(c: strat.Case) -> None:
     s = strat.to_situation(c)
     paper = decide(s)
@@ -68,9 +84,19 @@ def test_the_paper_model_reproduces_the_papers_decision(c: strat.Case) -> None:
     assert pv.q_us[ev.best] >= pv.q_us[pv.best] - 2 * PAPER_TOL
     assert pv.q_them[ev.worst] <= pv.q_them[pv.worst] + 2 * PAPER_TOL
     assert learned.positioning.keys() == paper.positioning.keys()
+    same_kicks = (ev.best, ev.worst) == (pv.best, pv.worst)
+    on_field = [r.id for r in s.own if not r.penalised]
+    weight = paper.p_now if s.params.opponent_term else 1.0
     for rid, choice in learned.positioning.items():
-        assert choice.q == pytest.approx(paper.positioning[rid].q, abs=4 * PAPER_TOL)
-        assert choice.reach == paper.positioning[rid].reach
+        want = paper.positioning[rid]
+        assert choice.reach == want.reach
+        if not same_kicks:  # a tie broken the other way: the paper's eq. 19 for the same two kicks
+            tied = replace(pv, best=ev.best, worst=ev.worst)
+            want = position_in_team(
+                s.field, paper.value, tied, s.own_xy, on_field.index(rid), want.reach, weight, s.opp_xy,
+                s.params.support_when_flat,
+            )
+        assert choice.q == pytest.approx(want.q, abs=4 * PAPER_TOL)
 
 
 @settings(max_examples=40, deadline=None)
