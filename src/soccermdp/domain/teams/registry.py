@@ -66,6 +66,13 @@ ALIGN_TIME = 1.5
 INTERCEPT_RADIUS = BodySpec().radius + BALL_RADIUS
 INTERCEPT_SPEED = BodySpec().max_forward
 
+#: The decision parameters of ``mdp-support``, which the session-6 variants build on ...
+SUPPORT: dict[str, float | bool] = {"align_time": ALIGN_TIME, "support_when_flat": True}
+#: ... and of ``mdp-intercept``'s kicks.
+INTERCEPT: dict[str, float | bool] = {
+    **SUPPORT, "block_radius": INTERCEPT_RADIUS, "intercept_speed": INTERCEPT_SPEED
+}
+
 _TEAMS: tuple[TeamSpec, ...] = (
     TeamSpec(
         "mdp", "the paper's integrated MDP framework: decision core for kick, roles and positioning", make_mdp
@@ -134,50 +141,30 @@ _TEAMS: tuple[TeamSpec, ...] = (
         "mdp-support",
         "mdp-aligned whose positioning robots, when neither side's best kick lands in the field"
         " (eq. 19 is flat), position for the best in-field kicks instead of standing still",
-        mdp_variant(MdpVariant(), {"align_time": ALIGN_TIME, "support_when_flat": True}),
+        mdp_variant(MdpVariant(), SUPPORT),
     ),
     TeamSpec(
         "mdp-keeper",
         "mdp-support whose goalie guards like B-Human's: on the bisector of the posts' angle at the"
         " ball, as far out as covers it with its reach",
-        mdp_variant(
-            MdpVariant(goalie=BisectorGuard()), {"align_time": ALIGN_TIME, "support_when_flat": True}
-        ),
+        mdp_variant(MdpVariant(goalie=BisectorGuard()), SUPPORT),
     ),
     TeamSpec(
         "mdp-intercept",
         "mdp-support whose kicks can be intercepted: a robot within body + ball radius of the path,"
         f" closing at {INTERCEPT_SPEED:g} m/s while the ball rolls there, stops it (docs/model.md)",
-        mdp_variant(
-            MdpVariant(),
-            {
-                "align_time": ALIGN_TIME, "support_when_flat": True,
-                "block_radius": INTERCEPT_RADIUS, "intercept_speed": INTERCEPT_SPEED,
-            },
-        ),
+        mdp_variant(MdpVariant(), INTERCEPT),
     ),
     TeamSpec(
         "mdp-keeper-intercept",
         "mdp-keeper (B-Human's bisector goalie) whose kicks can be intercepted as mdp-intercept's",
-        mdp_variant(
-            MdpVariant(goalie=BisectorGuard()),
-            {
-                "align_time": ALIGN_TIME, "support_when_flat": True,
-                "block_radius": INTERCEPT_RADIUS, "intercept_speed": INTERCEPT_SPEED,
-            },
-        ),
+        mdp_variant(MdpVariant(goalie=BisectorGuard()), INTERCEPT),
     ),
     TeamSpec(
         "mdp-shooter",
         "mdp-keeper whose shots must beat the goalkeeper: the other team's goalie alone intercepts,"
         " as in mdp-intercept (body + ball radius, walking speed while the ball rolls)",
-        mdp_variant(
-            MdpVariant(goalie=BisectorGuard()),
-            {
-                "align_time": ALIGN_TIME, "support_when_flat": True, "block_radius": INTERCEPT_RADIUS,
-                "intercept_speed": INTERCEPT_SPEED, "block_goalie_only": True,
-            },
-        ),
+        mdp_variant(MdpVariant(goalie=BisectorGuard()), {**INTERCEPT, "block_goalie_only": True}),
     ),
     TeamSpec(
         "mdp-learned",
