@@ -22,7 +22,10 @@ def reach_time(r: Robot, px: float, py: float, attack_x: float, b: BodyModel) ->
     x, y, theta, _ = r
     d = math.hypot(px - x, py - y)
     phi = math.atan2(py - y, px - x) if d >= SAME_POINT else theta  # on the point: as it faces
-    psi = math.atan2(0.0 - py, attack_x - px)
+    if math.hypot(attack_x - px, py) < SAME_POINT:  # on the goal's centre: the way it attacks
+        psi = 0.0 if attack_x > 0 else math.pi
+    else:
+        psi = math.atan2(0.0 - py, attack_x - px)
     return (
         max(d - b.reach, 0.0) / b.speed
         + abs(wrap(phi - theta)) / b.turn_rate

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from soccermdp.domain.config import FieldSpec
@@ -43,8 +43,21 @@ def test_possession_features_match_the_plain_reference(s: PossessionSamples) -> 
         np.testing.assert_allclose(got[k], want, rtol=1e-9, atol=1e-9)
 
 
+def _alone_on_the_goal_line() -> PossessionSamples:
+    """The fresh-clone flake of session 6: our one robot at the centre, nobody else, the ball
+    on the centre of the goal we attack, where the direction to the goal is atan2(0, 0)."""
+    nan = [np.nan] * 3
+    own = np.array([[[0.0, 0.0, 0.0], nan, nan]])
+    opp = np.full((1, 3, 3), np.nan)
+    no = np.zeros((1, 3), dtype=bool)
+    return ls.make_poss(
+        np.array([[3.0, 0.0]]), np.zeros((1, 2)), own, opp, no, no.copy(), np.array([True])
+    )
+
+
 @settings(max_examples=60, deadline=None)
 @given(ls.possession_samples())
+@example(_alone_on_the_goal_line())
 def test_possession_features_change_sign_when_the_teams_swap(s: PossessionSamples) -> None:
     np.testing.assert_allclose(_features(ls.swapped(s)), -_features(s), rtol=1e-9, atol=1e-9)
 

@@ -127,7 +127,12 @@ def reach_times(
     dist = np.hypot(dx, dy)
     phi = np.where(dist < SAME_POINT, robots[:, :, 2], np.arctan2(dy, dx))
     turn = np.abs(_wrap(phi - robots[:, :, 2]))
-    psi = np.arctan2(-point[:, 1], attack_x - point[:, 0])  # ball -> centre of the attacked goal
+    gx = attack_x - point[:, 0]
+    gy = -point[:, 1]
+    psi = np.arctan2(gy, gx)  # ball -> centre of the attacked goal
+    # on the goal's centre: the way the team attacks (atan2(0, 0) = 0 for both teams would break
+    # the symmetry between them)
+    psi = np.where(np.hypot(gx, gy) < SAME_POINT, 0.0 if attack_x > 0 else math.pi, psi)
     line = np.abs(_wrap(phi - psi[:, None]))
     walk = np.maximum(dist - body.reach, 0.0) / body.speed
     t: np.ndarray = walk + turn / body.turn_rate + line * body.lineup + body.t_floor
@@ -152,6 +157,18 @@ def _log_ratio1(num: float, den: float) -> float:
 
 
 @njit(cache=True, inline="always")
+def _goal_bearing(px: float, py: float, attack_x: float) -> float:
+    """Direction from (px, py) to the centre of the goal at x = ``attack_x``; on that centre,
+    the way the team attacks (atan2(0, 0) = 0 for both teams would make the race depend on
+    which team is called own)."""
+    gx = attack_x - px
+    gy = -py
+    if math.hypot(gx, gy) < SAME_POINT:
+        return 0.0 if attack_x > 0.0 else math.pi
+    return math.atan2(gy, gx)
+
+
+@njit(cache=True, inline="always")
 def _race(
     px: float, py: float, robots: np.ndarray, goalie: np.ndarray, attack_x: float, speed: float,
     turn_rate: float, lineup: float, reach: float, t_floor: float,
@@ -162,7 +179,7 @@ def _race(
     t1 = math.inf
     t2 = math.inf
     tg = math.inf
-    psi = math.atan2(-py, attack_x - px)
+    psi = _goal_bearing(px, py, attack_x)
     for r in range(robots.shape[0]):
         x = robots[r, 0]
         if math.isnan(x):
@@ -240,7 +257,7 @@ def _moved_kernel(
     d0, f0, s0, g0 = _race(px, py, rest, mask, hl, speed, turn_rate, lineup, reach, t_floor)
     e, f_opp, s_opp, g_opp = _race(px, py, opp, opp_g, -hl, speed, turn_rate, lineup, reach, t_floor)
     goalie = own_g[me]
-    psi = math.atan2(-py, hl - px)
+    psi = _goal_bearing(px, py, hl)
     m = cand.shape[0]
     out = np.empty(m)
     f = np.empty(6)
