@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from soccermdp.domain.config import PRESETS
 from soccermdp.domain.frame import Point, Pose
@@ -75,3 +77,23 @@ def test_brain_kicker_annotates_its_objective_and_others_keep_formation() -> Non
     _, p = make_priority(3, PRESET, np.random.default_rng(0)).think(views[3])
     assert p.role == "P"
     assert p.positioning_target == formation_target(F, ball, 0)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.sampled_from(["spl2009", "spl2020", "spl2023"]),
+    st.floats(-1.0, 1.0),
+    st.floats(-1.0, 1.0),
+)
+def test_formation_slots_never_share_a_spot(preset: str, fx: float, fy: float) -> None:
+    """Regression (session 7): at 7 v 7 five robots take slots 0-4 and slot 4 repeated slot 0's
+    spot, so two robots stood on each other.  Every slot a preset's team can fill is apart."""
+    p = PRESETS[preset]
+    field = p.field
+    ball = Point(fx * field.half_length, fy * field.half_width)
+    n = p.robots_per_team - 2  # the positioning robots: all but the goalie and the kicker
+    spots = [formation_target(field, ball, k) for k in range(max(n, 1))]
+    for i in range(len(spots)):
+        assert abs(spots[i].x) <= field.half_length and abs(spots[i].y) <= field.half_width
+        for j in range(i):
+            assert spots[i].distance_to(spots[j]) >= 0.3, (i, j, spots[i], spots[j])

@@ -176,16 +176,25 @@ def formation_target(field: FieldSpec, ball: Point, slot: int) -> Point:
 
     Slot 0 supports (ahead of the ball, on the other flank) when the ball is
     in the opponents' half and defends (half way between ball and own goal
-    centre) in the own half; slot 1 takes the other job; further slots
-    alternate, mirrored across the field.
+    centre) in the own half; slot 1 takes the other job; slots 2 and 3 take
+    the same jobs mirrored across the field.  From slot 4 on (7 a side and
+    more: five positioning robots and up) the further slots link the two jobs:
+    half way between them, a quarter field width further out per pair of
+    slots, alternating flanks, so that no two slots share a spot (before 0.5,
+    slot 4 repeated slot 0 and two robots stood on one spot at 7 v 7).
     """
     hx, hy = field.half_length, field.half_width
     side = -1.0 if ball.y >= 0.0 else 1.0
     support = Point(min(max(ball.x + 1.2, -hx + 0.5), hx - 0.5), side * 0.5 * hy)
     defend = Point(0.5 * (ball.x - hx), 0.5 * ball.y)
     jobs = (support, defend) if ball.x >= 0.0 else (defend, support)
+    layer = slot // 2
+    if layer >= 2:
+        out = min(0.25 * (layer - 1), 0.9) * hy
+        flank = side if slot % 2 == 0 else -side
+        return Point(0.5 * (support.x + defend.x), flank * out)
     p = jobs[slot % 2]
-    if (slot // 2) % 2 == 1:
+    if layer == 1:
         p = Point(p.x, -p.y if abs(p.y) > 0.2 else p.y + 0.8 * side)
     return p
 
