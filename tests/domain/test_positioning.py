@@ -20,12 +20,12 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 
 from soccermdp.domain.config import FieldSpec
 from soccermdp.domain.decision import Decision, decide
 from soccermdp.domain.frame import Point
-from soccermdp.domain.positioning import SEGMENT_SAMPLES, candidates
+from soccermdp.domain.positioning import SEGMENT_SAMPLES, candidates, support_kicks
 from tests import strategies as strat
 from tests.domain import reference as ref
 
@@ -273,7 +273,14 @@ def check_support(c: strat.Case) -> bool:
     if kicks is None:
         assert d.positioning == plain.positioning  # nothing flat: MODEL.md's choice
         return False
-    best, theirs = kicks
+    # The decision's support kicks are the reference's up to a tie within rounding: mirror kicks
+    # (ball on the x axis, every robot on it) tie exactly in exact arithmetic, and the reference's
+    # interpolation may round one of them 1 ulp lower, which flips an exact-equality tie-break.
+    chosen = support_kicks(d.kicks)
+    assert chosen is not None
+    best, theirs = r.kicks[chosen[0]], r.kicks[chosen[1]]
+    assert best.outcome == "field" and best.q_us >= kicks[0].q_us - EXACT
+    assert theirs.outcome == "field" and theirs.q_them <= kicks[1].q_them + EXACT
     f = strat.field_spec(c.field)
     own, opp = strat.ref_robots(c.own), strat.ref_robots(c.opp)
     for rid, choice in d.positioning.items():
@@ -289,8 +296,18 @@ def check_support(c: strat.Case) -> bool:
     return True
 
 
+def _stacked(ball: tuple[float, float], field: strat.FieldCase, params: strat.ParamsCase) -> strat.Case:
+    """The session-7 flakes (``--hypothesis-seed=20261221``): robots 0 and 1 penalised, 2 and 3
+    and the one opponent all on the centre spot."""
+    on = strat.RobotCase
+    own = (on(0, 0.0, 0.0, penalised=True), on(1, 0.0, 0.0, penalised=True), on(2, 0.0, 0.0), on(3, 0.0, 0.0))
+    return strat.Case(field, params, ball, own, (on(0, 0.0, 0.0),))
+
+
 @settings(max_examples=60, deadline=None)
 @given(strat.situations(min_own=3))
+@example(_stacked((0.5, 0.0), strat.FieldCase(5.0, 4.2, 2.1), strat.ParamsCase(1.0, 0.9, (3.15,), 12, 0.0)))
+@example(_stacked((0.0, 0.25), strat.FieldCase(5.0, 4.0, 2.0), strat.ParamsCase(1.0, 0.9, (1.5, 3.0), 8, 0.0)))
 def test_support_positioning_is_eq19_for_the_best_in_field_kicks(c: strat.Case) -> None:
     check_support(c)
 
