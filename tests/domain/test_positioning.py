@@ -279,8 +279,10 @@ def check_support(c: strat.Case) -> bool:
     chosen = support_kicks(d.kicks)
     assert chosen is not None
     best, theirs = r.kicks[chosen[0]], r.kicks[chosen[1]]
-    assert best.outcome == "field" and best.q_us >= kicks[0].q_us - EXACT
-    assert theirs.outcome == "field" and theirs.q_them <= kicks[1].q_them + EXACT
+    assert best.outcome == "field"
+    assert best.q_us >= kicks[0].q_us - EXACT
+    assert theirs.outcome == "field"
+    assert theirs.q_them <= kicks[1].q_them + EXACT
     f = strat.field_spec(c.field)
     own, opp = strat.ref_robots(c.own), strat.ref_robots(c.opp)
     for rid, choice in d.positioning.items():
@@ -307,7 +309,7 @@ def _stacked(ball: tuple[float, float], field: strat.FieldCase, params: strat.Pa
 @settings(max_examples=60, deadline=None)
 @given(strat.situations(min_own=3))
 @example(_stacked((0.5, 0.0), strat.FieldCase(5.0, 4.2, 2.1), strat.ParamsCase(1.0, 0.9, (3.15,), 12, 0.0)))
-@example(_stacked((0.0, 0.25), strat.FieldCase(5.0, 4.0, 2.0), strat.ParamsCase(1.0, 0.9, (1.5, 3.0), 8, 0.0)))
+@example(_stacked((0.0, 0.25), strat.FieldCase(5.0, 4.0, 2.0), strat.ParamsCase(1.0, 0.9, (1.5, 3.0), 8, 0)))
 def test_support_positioning_is_eq19_for_the_best_in_field_kicks(c: strat.Case) -> None:
     check_support(c)
 

@@ -94,6 +94,7 @@ def test_formation_slots_never_share_a_spot(preset: str, fx: float, fy: float) -
     n = p.robots_per_team - 2  # the positioning robots: all but the goalie and the kicker
     spots = [formation_target(field, ball, k) for k in range(max(n, 1))]
     for i in range(len(spots)):
-        assert abs(spots[i].x) <= field.half_length and abs(spots[i].y) <= field.half_width
+        assert abs(spots[i].x) <= field.half_length
+        assert abs(spots[i].y) <= field.half_width
         for j in range(i):
             assert spots[i].distance_to(spots[j]) >= 0.3, (i, j, spots[i], spots[j])
