@@ -5,10 +5,11 @@ from __future__ import annotations
 import numpy as np
 from hypothesis import given, settings
 
-from soccermdp.domain import kernels, mdp
+from soccermdp.domain import kernels, mdp, solver
+from soccermdp.domain.config import VALUE_TOLERANCE
 from soccermdp.domain.decision import DecisionMaker, decide
 from soccermdp.domain.grid import grid_for
-from soccermdp.domain.kicking import evaluate_kicks
+from soccermdp.domain.kicking import evaluate_kicks, kick_set
 from tests import strategies as strat
 
 
@@ -67,3 +68,26 @@ def test_the_one_call_path_gives_the_numbers_of_the_separate_steps(c: strat.Case
         z = ev.ball
         p_now, _ = kernels.split(kernels.nearest(s.own_xy, z.x, z.y), kernels.nearest(s.opp_xy, z.x, z.y))
         assert d.p_now == p_now
+
+
+@settings(max_examples=20, deadline=None)
+@given(strat.situations())
+def test_the_bundles_a_decision_hands_the_kernels_name_its_own_arrays(c: strat.Case) -> None:
+    """What decide() passes packed (kick set, sweeps, value layers, kick table) is, read back by
+    the kernels' names, the parameters' and the decision's own arrays and numbers."""
+    s = strat.to_situation(c)
+    d = decide(s)
+    ks = kernels.KickSet(*kick_set(s.params))
+    assert np.array_equal(ks.angles, d.kicks.angles)
+    assert np.array_equal(ks.distances, np.asarray(s.params.kicks))
+    sw = solver.Sweeps(*mdp.sweeps(s.params.gamma))
+    assert sw == solver.Sweeps(
+        gamma=s.params.gamma, tol=VALUE_TOLERANCE, max_iter=mdp.max_sweeps(s.params.gamma),
+        rounds=solver.ROUNDS, passes=solver.PASSES, pass_tol=solver.PASS_TOL,
+    )
+    layers = kernels.ValueLayers(*d.value.layers)
+    assert layers.own is d.value.own
+    assert layers.opp is d.value.opp
+    table = kernels.KickTable(*d.kicks.table)
+    for name in table._fields:
+        assert getattr(table, name) is getattr(d.kicks, name), name

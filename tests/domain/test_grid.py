@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 
 from soccermdp.domain.config import DecisionParams, FieldSpec
 from soccermdp.domain.grid import Grid, grid_for
+from soccermdp.domain.kernels import GridArrays
 from soccermdp.errors import InputError
 from tests import strategies as strat
 from tests.domain import reference as ref
@@ -136,3 +137,22 @@ def test_huge_kick_reaches_every_cell() -> None:
     g = grid_for(FieldSpec(6.0, 4.0, 1.4), DecisionParams(kicks=(1e200,)))
     everything = {(i, j) for i in range(g.nx) for j in range(g.ny)} - {(0, 0)}
     assert span_reach(g, 0, 0) == everything
+
+
+@settings(max_examples=25, deadline=None)
+@given(strat.configs())
+def test_the_kernels_bundle_is_the_grid(cfg: tuple[strat.FieldCase, strat.ParamsCase]) -> None:
+    """``Grid.arrays`` names, as a :class:`GridArrays`, the grid's own arrays (the same objects,
+    read-only) and numbers, and the half sizes of its field."""
+    f, p = cfg
+    field = strat.field_spec(f)
+    g = grid_for(field, strat.decision_params(p))
+    b = GridArrays(*g.arrays)
+    assert type(g.arrays) is tuple  # packed: numba types a named tuple ~2 us slower a call
+    for name in ("xs", "ys", "goal_for", "goal_against", "span_di", "span_w"):
+        assert getattr(b, name) is getattr(g, name), name
+        assert not getattr(b, name).flags.writeable, name
+    assert (b.x0, b.y0, b.dx, b.dy) == (g.xs[0], g.ys[0], g.dx, g.dy)
+    assert (b.imax_hi, b.imin_lo) == (g.imax_hi, g.imin_lo)
+    assert (b.half_length, b.half_width, b.half_goal) == (f.length / 2, f.width / 2, f.goal_width / 2)
+    assert grid_for(field, strat.decision_params(p)).arrays is g.arrays  # built once, with the grid

@@ -117,23 +117,20 @@ def _solve_and_kick(
     """``mdp.solve``, ``evaluate_kicks`` and both teams' distances to the ball, in one
     compiled call (:func:`soccermdp.domain.solver.solve_and_kick`): the same numbers as
     the three separate steps, with less call overhead (tests/domain/test_decision.py)."""
-    f, params = situation.field, situation.params
-    z = clamp_ball(f, situation.ball)
-    angles, dists = kick_set(params)
-    gamma, tol = params.gamma, VALUE_TOLERANCE
+    params = situation.params
+    z = clamp_ball(situation.field, situation.ball)
+    kicks = kick_set(params)
     v0, v1, policy = mdp.start_arrays(grid, start)
-    sweeps, passes, residual, targets, q_us, q_them, outcomes, best, worst, d_own, d_opp = (
+    done, passes, residual, targets, q_us, q_them, outcomes, best, worst, d_own, d_opp = (
         solver.solve_and_kick(
-            grid.xs, grid.ys, situation.own_xy, situation.opp_xy, grid.goal_for, grid.goal_against,
-            grid.span_di, grid.span_w, grid.imax_hi, grid.imin_lo, gamma, tol,
-            mdp.max_sweeps(gamma, tol), v0, v1, policy, solver.ROUNDS, solver.PASSES, solver.PASS_TOL,
-            z.x, z.y, dists, angles, 0.5 * f.length, 0.5 * f.width, 0.5 * f.goal_width,
-            grid.x0, grid.y0, grid.dx, grid.dy,
+            grid.arrays, situation.own_xy, situation.opp_xy, mdp.sweeps(params.gamma, VALUE_TOLERANCE),
+            v0, v1, policy, z.x, z.y, kicks,
         )
     )
-    value = mdp.value_of(grid, v0, v1, policy, sweeps, residual, passes)
-    kicks = kick_evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)
-    return value, kicks, d_own, d_opp
+    value = mdp.value_of(grid, v0, v1, policy, done, residual, passes)
+    angles, dists = kicks
+    evaluation = kick_evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)
+    return value, evaluation, d_own, d_opp
 
 
 class DecisionMaker:

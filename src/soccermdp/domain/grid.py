@@ -10,10 +10,12 @@ import math
 from dataclasses import dataclass
 from dataclasses import field as dataclass_field
 from functools import lru_cache
+from typing import Any
 
 import numpy as np
 
 from soccermdp.domain.config import MAX_CELLS, REACH_TOLERANCE, DecisionParams, FieldSpec
+from soccermdp.domain.kernels import GridArrays, pack
 from soccermdp.errors import InputError
 
 
@@ -46,10 +48,20 @@ class Grid:
     #: The first cell centre, ``xs[0]`` and ``ys[0]``, as floats (the interpolation origin).
     x0: float = dataclass_field(init=False, repr=False)
     y0: float = dataclass_field(init=False, repr=False)
+    #: All of the above as the kernels take it: a packed :class:`~soccermdp.domain.kernels.GridArrays`.
+    arrays: tuple[Any, ...] = dataclass_field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "x0", float(self.xs[0]))
         object.__setattr__(self, "y0", float(self.ys[0]))
+        f = self.field
+        bundle = GridArrays(
+            xs=self.xs, ys=self.ys, x0=self.x0, y0=self.y0, dx=self.dx, dy=self.dy,
+            goal_for=self.goal_for, goal_against=self.goal_against,
+            span_di=self.span_di, span_w=self.span_w, imax_hi=self.imax_hi, imin_lo=self.imin_lo,
+            half_length=f.half_length, half_width=f.half_width, half_goal=0.5 * f.goal_width,
+        )
+        object.__setattr__(self, "arrays", pack(bundle))
 
     @property
     def shape(self) -> tuple[int, int]:

@@ -1,8 +1,23 @@
 """Compiled numeric kernels of the decision core (numba, cached on disk).
 
-Only plain arrays and scalars cross this boundary; the typed objects live in
-the modules that call these.  Arrays of the ball-control value have shape
+Arrays, scalars and three bundles cross this boundary; the typed objects live
+in the modules that call these.  Arrays of the ball-control value have shape
 ``(nx, ny)``: index ``[i, j]`` is the cell whose centre is ``(xs[i], ys[j])``.
+
+**Bundles.**  What belongs to one concept travels as one argument, read by
+name: :class:`GridArrays` (the cells of the grid and its field, built once
+per :class:`~soccermdp.domain.grid.Grid`), :class:`ValueLayers` (the two
+layers of one solved value), :class:`KickSet` (the kick directions and
+distances, once per parameter set) and :class:`KickTable` (every kick's
+target, Q and outcome).  They are ``typing.NamedTuple`` classes, but a caller
+hands a kernel the plain tuple of their fields (:func:`pack`, in the class's
+field order) and the kernel names it again on entry (``GridArrays(*grid)``,
+free once compiled): numba types a named tuple on every call by its class and
+field names, ~2 us plus ~0.3 us a field per argument (measured with numba
+0.68: a 15-field grid cost ~7 us a call, a structref ~2 us, a plain tuple of
+the same fields as much as the loose arguments, ~0.05 us a field), and a
+decision is tens of microseconds.  Fields are only ever written in one place,
+by keyword, where a bundle is built.
 
 Here: the race to a point (``nearest``, ``split``, ``control_grid``), bilinear
 interpolation, the kick table (every kick's target, Q and outcome, the best
@@ -13,6 +28,7 @@ The solver of the MDP itself is :mod:`soccermdp.domain.solver`.
 from __future__ import annotations
 
 import math
+from typing import Any, NamedTuple
 
 import numpy as np
 from numba import njit
@@ -27,6 +43,60 @@ _TINY = 1e-280  # below this a squared distance has lost precision to underflow
 #: the kick angles and that line are rounded (~1e-16 rad), and with an opponent on the ball
 #: (t_opp = 0) the rounding alone decided between Q and V(ball, 1) (docs/model.md).
 STRAIGHT_ON = 1e-9
+
+
+class GridArrays(NamedTuple):
+    """The ball-control grid as the kernels read it (:class:`~soccermdp.domain.grid.Grid`'s
+    arrays and numbers, and the half sizes of its field)."""
+
+    #: Cell centres along x and y; ``x0``/``y0`` the first of them, ``dx``/``dy`` the cell size.
+    xs: np.ndarray
+    ys: np.ndarray
+    x0: float
+    y0: float
+    dx: float
+    dy: float
+    #: (nx, ny) bool: the cell reaches the opponents' goal / the own goal with one kick.
+    goal_for: np.ndarray
+    goal_against: np.ndarray
+    #: The reach disk as vertical spans (``Grid.span_di`` / ``Grid.span_w``).
+    span_di: np.ndarray
+    span_w: np.ndarray
+    #: Columns >= ``imax_hi`` all reach the opponents' goal, columns < ``imin_lo`` the own.
+    imax_hi: int
+    imin_lo: int
+    #: The field: half length, half width, half goal width (m).
+    half_length: float
+    half_width: float
+    half_goal: float
+
+
+class ValueLayers(NamedTuple):
+    """One solved value: ``own[i, j] = V(i, j, 0)``, ``opp[i, j] = V(i, j, 1)``."""
+
+    own: np.ndarray
+    opp: np.ndarray
+
+
+class KickSet(NamedTuple):
+    """The kick set: ``angles`` (rad) x ``distances`` (m); kick ``k = kick_index(a, s, ns)``."""
+
+    angles: np.ndarray
+    distances: np.ndarray
+
+
+class KickTable(NamedTuple):
+    """Every kick of a kick set from one ball position (:func:`kick_values`)."""
+
+    targets: np.ndarray
+    q_us: np.ndarray
+    q_them: np.ndarray
+    outcomes: np.ndarray
+
+
+def pack(bundle: NamedTuple) -> tuple[Any, ...]:
+    """The plain tuple of ``bundle``'s fields, as a kernel takes it (module docstring)."""
+    return tuple(bundle)
 
 
 @njit(cache=True, inline="always")
@@ -63,6 +133,13 @@ def interp(v: np.ndarray, x0: float, y0: float, dx: float, dy: float, x: float, 
     if tx == 1.0:
         return float(b)
     return float(a + tx * (b - a))
+
+
+@njit(cache=True, inline="always")
+def value_at(layer: np.ndarray, grid: tuple[Any, ...], x: float, y: float) -> float:
+    """:func:`interp` of ``layer`` on the cells of ``grid`` (a :class:`GridArrays`)."""
+    g = GridArrays(*grid)
+    return interp(layer, g.x0, g.y0, g.dx, g.dy, x, y)
 
 
 @njit(cache=True)
@@ -131,25 +208,22 @@ def control_grid(
 def kick_values(
     bx: float,
     by: float,
-    dists: np.ndarray,
-    thetas: np.ndarray,
-    half_length: float,
-    half_width: float,
-    half_goal: float,
-    v0: np.ndarray,
-    v1: np.ndarray,
-    x0: float,
-    y0: float,
-    dx: float,
-    dy: float,
+    kicks: tuple[Any, ...],
+    grid: tuple[Any, ...],
+    value: tuple[Any, ...],
     own: np.ndarray,
     opp: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Targets, Q of our kick, Q of the opponents' kick, and the outcome code.
+    """The :class:`KickTable` of every kick of ``kicks`` (a :class:`KickSet`) from (bx, by):
+    targets, Q of our kick, Q of the opponents' kick, and the outcome code, on ``grid``
+    (:class:`GridArrays`) with ``value`` (:class:`ValueLayers`).
 
-    Kick ``k = a * len(dists) + s`` has angle ``thetas[a]`` and distance
-    ``dists[s]``; the outcome is an :class:`~soccermdp.domain.outcome.Outcome` code.
+    Kick ``k = kick_index(a, s, ns)`` has angle ``angles[a]`` and distance
+    ``distances[s]``; the outcome is an :class:`~soccermdp.domain.outcome.Outcome` code.
     """
+    ks, g, val = KickSet(*kicks), GridArrays(*grid), ValueLayers(*value)
+    thetas, dists, v0, v1 = ks.angles, ks.distances, val.own, val.opp
+    half_length, half_width, half_goal = g.half_length, g.half_width, g.half_goal
     na, ns = thetas.shape[0], dists.shape[0]
     n = na * ns
     tgt = np.empty((n, 2))
@@ -193,12 +267,12 @@ def kick_values(
                     t = min(t, (-half_width - by) / ddy)
                 qx = min(max(bx + t * ddx, -half_length), half_length)
                 qy = min(max(by + t * ddy, -half_width), half_width)
-                q_us[k] = interp(v1, x0, y0, dx, dy, qx, qy)
-                q_them[k] = interp(v0, x0, y0, dx, dy, qx, qy)
+                q_us[k] = value_at(v1, g, qx, qy)
+                q_them[k] = value_at(v0, g, qx, qy)
                 kind[k] = Outcome.OUT
                 continue
             po, pq = split(nearest(own, tx, ty), nearest(opp, tx, ty))
-            ev = po * interp(v0, x0, y0, dx, dy, tx, ty) + pq * interp(v1, x0, y0, dx, dy, tx, ty)
+            ev = po * value_at(v0, g, tx, ty) + pq * value_at(v1, g, tx, ty)
             q_us[k] = ev
             q_them[k] = ev
             kind[k] = Outcome.FIELD
@@ -213,13 +287,8 @@ def block_kicks(
     q: np.ndarray,
     blockers: np.ndarray,
     radius: float,
-    half_length: float,
-    half_width: float,
+    grid: tuple[Any, ...],
     v: np.ndarray,
-    x0: float,
-    y0: float,
-    dx: float,
-    dy: float,
     reach: float = 0.0,
     speed: float = 0.0,
     deceleration: float = 0.5,
@@ -233,7 +302,8 @@ def block_kicks(
     radius, so radius 0 blocks nothing); the first such robot along the path wins, and the
     ball stops at its projection.  The distance is compared unsquared (``hypot``): the
     square of a radius below ~1e-154 m underflows to 0, which blocked nothing.
-    ``v`` is the value layer of the team that then plays the ball (the blocker's).  ``q``
+    ``v`` is the value layer of the team that then plays the ball (the blocker's), on the
+    cells of ``grid`` (:class:`GridArrays`, whose field it is).  ``q``
     is changed in place; returns how many kicks were blocked.  ``reach`` > 0 limits the
     blocking part of the path to its first ``reach`` m (t <= reach / |path|).
     ``speed`` > 0 lets a robot close in while the ball rolls: at the point s m down the path
@@ -241,6 +311,8 @@ def block_kicks(
     distance |path| and slowed by ``deceleration``) takes to get there,
     tau(s) = (v0 - sqrt(v0^2 - 2 a s)) / a with v0 = sqrt(2 a |path|).
     """
+    g = GridArrays(*grid)
+    half_length, half_width = g.half_length, g.half_width
     blocked = 0
     for k in range(targets.shape[0]):
         ux = targets[k, 0] - bx
@@ -280,7 +352,7 @@ def block_kicks(
                 px = bx + t * ux
                 py = by + t * uy
         if first < math.inf:
-            q[k] = interp(v, x0, y0, dx, dy, px, py)
+            q[k] = value_at(v, g, px, py)
             blocked += 1
     return blocked
 
@@ -380,34 +452,28 @@ def position_robot(
     me: int,
     opp: np.ndarray,
     rho: float,
-    hx: float,
-    hy: float,
     lattice: np.ndarray,
     segment: int,
-    kick_targets: np.ndarray,
-    q_us: np.ndarray,
-    q_them: np.ndarray,
-    outcomes: np.ndarray,
+    grid: tuple[Any, ...],
+    value: tuple[Any, ...],
+    kicks: tuple[Any, ...],
     best: int,
     worst: int,
-    v0: np.ndarray,
-    v1: np.ndarray,
-    x0: float,
-    y0: float,
-    dx: float,
-    dy: float,
     p_now: float,
     tie: float,
 ) -> tuple[float, float, float, int]:
     """Eq. 19 for own robot ``me`` (a row of ``own``): the best candidate and its Q.
 
-    The kicks are those of :func:`kick_values`; x_max is kick ``best`` (ours),
-    x_min kick ``worst`` (theirs).  A target that is a goal or out is worth its
+    ``kicks`` is the :class:`KickTable` of :func:`kick_values` on ``grid`` (:class:`GridArrays`)
+    with ``value`` (:class:`ValueLayers`); x_max is kick ``best`` (ours), x_min kick ``worst``
+    (theirs).  A target that is a goal or out is worth its
     kick's Q wherever the robot goes.  Otherwise its value is EV at the target
     with only this robot moved to the candidate m: p from
     d = min(nearest other own robot, |m - target|) and the opponents.  Among
     candidates within ``tie`` of the best, the one nearest the robot wins.
     """
+    g, val, table = GridArrays(*grid), ValueLayers(*value), KickTable(*kicks)
+    kick_targets, outcomes = table.targets, table.outcomes
     cx = own[me, 0]
     cy = own[me, 1]
     targets = np.empty((2, 2))
@@ -419,10 +485,11 @@ def position_robot(
     fixed[0] = outcomes[best] != Outcome.FIELD
     fixed[1] = outcomes[worst] != Outcome.FIELD
     fixed_q = np.empty(2)
-    fixed_q[0] = q_us[best]
-    fixed_q[1] = q_them[worst]
+    fixed_q[0] = table.q_us[best]
+    fixed_q[1] = table.q_them[worst]
     cand = position_candidates(
-        cx, cy, rho, hx, hy, lattice, segment, targets[0, 0], targets[0, 1], targets[1, 0], targets[1, 1]
+        cx, cy, rho, g.half_length, g.half_width, lattice, segment,
+        targets[0, 0], targets[0, 1], targets[1, 0], targets[1, 1],
     )
     va = np.empty(2)
     vb = np.empty(2)
@@ -433,8 +500,8 @@ def position_robot(
         ty = targets[t, 1]
         if fixed[t]:
             continue
-        va[t] = interp(v0, x0, y0, dx, dy, tx, ty)
-        vb[t] = interp(v1, x0, y0, dx, dy, tx, ty)
+        va[t] = value_at(val.own, g, tx, ty)
+        vb[t] = value_at(val.opp, g, tx, ty)
         closest = math.inf
         for k in range(own.shape[0]):
             if k != me:
@@ -497,8 +564,7 @@ def extreme_kicks(q_us: np.ndarray, q_them: np.ndarray, n_dist: int, dists: np.n
 def aligned_q(
     q_us: np.ndarray,
     q_them: np.ndarray,
-    thetas: np.ndarray,
-    dists: np.ndarray,
+    kicks: tuple[Any, ...],
     phi: float,
     t_opp: float,
     align_time: float,
@@ -506,11 +572,14 @@ def aligned_q(
 ) -> tuple[np.ndarray, int]:
     """Our kicks priced for lining up (``kicking.aligned``), and the best of them.
 
-    Kick ``k = a * len(dists) + s`` turns the kicker by ``|thetas[a] - phi|`` (wrapped to
+    Kick ``k = kick_index(a, s, ns)`` of ``kicks`` (:class:`KickSet`) turns the kicker by
+    ``|angles[a] - phi|`` (wrapped to
     [0, pi]), which takes ``tau = align_time * turn``; it keeps its Q with probability
     ``t_opp / (t_opp + tau)`` (1 when tau = 0), else the value is ``theirs``.  A turn
     below ``STRAIGHT_ON`` is none (tau = 0).
     """
+    ks = KickSet(*kicks)
+    thetas, dists = ks.angles, ks.distances
     ns = dists.shape[0]
     out = np.empty(q_us.shape[0])
     for a in range(thetas.shape[0]):

@@ -68,6 +68,11 @@ class KickEvaluation:
         )
 
     @property
+    def table(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(targets, q_us, q_them, outcomes): a packed :class:`~soccermdp.domain.kernels.KickTable`."""
+        return (self.targets, self.q_us, self.q_them, self.outcomes)
+
+    @property
     def best_kick(self) -> Kick:
         """Our best kick: largest Q (ties: the longer kick, then the smaller angle)."""
         return self.kick(self.best, ours=True)
@@ -93,7 +98,8 @@ def kick_evaluation(
 
 @lru_cache(maxsize=64)
 def kick_set(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
-    """(angles, distances) of the kick set: ``angles`` directions from 0, the given distances."""
+    """(angles, distances) of the kick set: ``angles`` directions from 0, the given distances
+    (a packed :class:`~soccermdp.domain.kernels.KickSet`, as the kernels take it)."""
     angles = np.arange(params.angles, dtype=np.float64) * (2.0 * math.pi / params.angles)
     dists = np.asarray(params.kicks, dtype=np.float64)
     angles.setflags(write=False)
@@ -120,7 +126,7 @@ def aligned(
     phi = math.atan2(z.y - kicker.y, z.x - kicker.x)
     theirs = value.at(z.x, z.y, 1)
     q_us, best = kernels.aligned_q(
-        ev.q_us, ev.q_them, ev.angles, ev.distances, phi, t_opp, align_time, theirs
+        ev.q_us, ev.q_them, (ev.angles, ev.distances), phi, t_opp, align_time, theirs
     )
     q_us.setflags(write=False)
     return _new_evaluation(
@@ -146,7 +152,8 @@ _GH_WEIGHTS = np.array([1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0])
 
 @lru_cache(maxsize=64)
 def scatter_set(params: DecisionParams) -> tuple[np.ndarray, np.ndarray]:
-    """(angles, distances) of the perturbed kicks: every kick's 3 directions and 3 distances.
+    """(angles, distances) of the perturbed kicks: every kick's 3 directions and 3 distances
+    (a packed :class:`~soccermdp.domain.kernels.KickSet`).
 
     Angle ``a * 3 + i`` is ``angles[a] + kick_angle_sd * node[i]``; distance ``s * 3 + j``
     is ``dists[s] * (1 + kick_distance_sd * node[j])``, at least 0 (as the engine clips).
@@ -186,32 +193,22 @@ def evaluate_kicks(
     """
     z = clamp_ball(field, ball)
     angles, dists = kick_set(params)
-    g = value.grid
-    hl, hw, hg = 0.5 * field.length, 0.5 * field.width, 0.5 * field.goal_width
-    v0, v1 = value.own, value.opp
-    x0, y0 = g.x0, g.y0
+    grid, layers = value.grid.arrays, value.layers
     block, reach = params.block_radius, params.block_reach
     speed, decel = params.intercept_speed, params.ball_deceleration
     ob = own_xy if own_blockers is None else own_blockers
     tb = opp_xy if opp_blockers is None else opp_blockers
 
-    def values(d: np.ndarray, a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        t, qu, qt, o = kernels.kick_values(
-            z.x, z.y, d, a, hl, hw, hg, v0, v1, x0, y0, g.dx, g.dy, own_xy, opp_xy,
-        )
+    def values(kicks: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        t, qu, qt, o = kernels.kick_values(z.x, z.y, kicks, grid, layers, own_xy, opp_xy)
         if params.blocking:  # our kick stopped by an opponent: they play it (layer 1)
-            kernels.block_kicks(
-                z.x, z.y, t, qu, tb, block, hl, hw, v1, x0, y0, g.dx, g.dy, reach, speed, decel
-            )
-            kernels.block_kicks(
-                z.x, z.y, t, qt, ob, block, hl, hw, v0, x0, y0, g.dx, g.dy, reach, speed, decel
-            )
+            kernels.block_kicks(z.x, z.y, t, qu, tb, block, grid, value.opp, reach, speed, decel)
+            kernels.block_kicks(z.x, z.y, t, qt, ob, block, grid, value.own, reach, speed, decel)
         return t, qu, qt, o
 
-    targets, q_us, q_them, outcomes = values(dists, angles)
+    targets, q_us, q_them, outcomes = values((angles, dists))
     if params.scatter:
-        sa, sd = scatter_set(params)
-        _, pu, pt, _ = values(sd, sa)
+        _, pu, pt, _ = values(scatter_set(params))
         q_us = _expected(pu, angles.shape[0], dists.shape[0])
         q_them = _expected(pt, angles.shape[0], dists.shape[0])
     best, worst = kernels.extreme_kicks(q_us, q_them, dists.shape[0], dists)

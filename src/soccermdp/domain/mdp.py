@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import Any
 
 import numpy as np
 
@@ -40,9 +41,13 @@ class BallControlValue:
 
     def at(self, x: float, y: float, layer: int) -> float:
         """V(z, layer) by bilinear interpolation, clamped to the outermost centres."""
-        g = self.grid
         v = self.own if layer == 0 else self.opp
-        return float(kernels.interp(v, g.x0, g.y0, g.dx, g.dy, x, y))
+        return float(kernels.value_at(v, self.grid.arrays, x, y))
+
+    @property
+    def layers(self) -> tuple[np.ndarray, np.ndarray]:
+        """(own, opp) as the kernels take them: a packed :class:`~soccermdp.domain.kernels.ValueLayers`."""
+        return (self.own, self.opp)
 
 
 def control(x: float, y: float, own_xy: np.ndarray, opp_xy: np.ndarray) -> tuple[float, float]:
@@ -56,6 +61,18 @@ def max_sweeps(gamma: float, tol: float = VALUE_TOLERANCE, rounds: int = solver.
     """An upper bound on the sweeps needed: ``rounds`` of policy iteration, then value
     iteration from wherever they left (the change shrinks by gamma per sweep)."""
     return rounds + math.ceil(math.log(tol / 2.0) / math.log(gamma)) + 10
+
+
+@lru_cache(maxsize=256)
+def sweeps(gamma: float, tol: float = VALUE_TOLERANCE, rounds: int = solver.ROUNDS) -> tuple[Any, ...]:
+    """How the solver sweeps for these numbers: a packed :class:`~soccermdp.domain.solver.Sweeps`
+    (at most :func:`max_sweeps`, ``solver.PASSES`` passes, ``solver.PASS_TOL``), built once."""
+    return kernels.pack(
+        solver.Sweeps(
+            gamma=gamma, tol=tol, max_iter=max_sweeps(gamma, tol, rounds), rounds=rounds,
+            passes=solver.PASSES, pass_tol=solver.PASS_TOL,
+        )
+    )
 
 
 _value = maker(BallControlValue)  # BallControlValue(...), all fields positional, built faster
@@ -76,12 +93,10 @@ def solve(
     iteration, MODEL.md's sweeps one after the other); see :mod:`soccermdp.domain.solver`.
     """
     v0, v1, policy = start_arrays(grid, start)
-    sweeps, passes, residual = solver.solve(
-        grid.xs, grid.ys, own_xy, opp_xy, grid.goal_for, grid.goal_against, grid.span_di,
-        grid.span_w, grid.imax_hi, grid.imin_lo, gamma, tol, max_sweeps(gamma, tol, rounds),
-        v0, v1, policy, rounds, solver.PASSES, solver.PASS_TOL,
+    done, passes, residual = solver.solve(
+        grid.arrays, own_xy, opp_xy, sweeps(gamma, tol, rounds), v0, v1, policy
     )
-    return value_of(grid, v0, v1, policy, sweeps, residual, passes)
+    return value_of(grid, v0, v1, policy, done, residual, passes)
 
 
 def solve_control(
@@ -96,12 +111,10 @@ def solve_control(
     """:func:`solve` with a given control grid: ``p``/``q`` (nx, ny) P(own / opponents play
     the ball next from each cell), e.g. a learned model's (:mod:`soccermdp.domain.learning`)."""
     v0, v1, policy = start_arrays(grid, start)
-    sweeps, passes, residual = solver.solve_control(
-        p, q, grid.goal_for, grid.goal_against, grid.span_di, grid.span_w, grid.imax_hi,
-        grid.imin_lo, gamma, tol, max_sweeps(gamma, tol, rounds), v0, v1, policy, rounds,
-        solver.PASSES, solver.PASS_TOL,
+    done, passes, residual = solver.solve_control(
+        p, q, grid.arrays, sweeps(gamma, tol, rounds), v0, v1, policy
     )
-    return value_of(grid, v0, v1, policy, sweeps, residual, passes)
+    return value_of(grid, v0, v1, policy, done, residual, passes)
 
 
 def solve_shots(
@@ -118,11 +131,10 @@ def solve_shots(
     """:func:`solve_control` with shots worth what they are expected to score
     (:func:`soccermdp.domain.solver.solve_shots`): ``shot0``/``shot1`` (nx, ny)."""
     v0, v1, policy = start_arrays(grid, start)
-    sweeps, passes, residual = solver.solve_shots(
-        p, q, shot0, shot1, grid.span_di, grid.span_w, gamma, tol, max_sweeps(gamma, tol, rounds),
-        v0, v1, policy, rounds, solver.PASSES, solver.PASS_TOL,
+    done, passes, residual = solver.solve_shots(
+        p, q, shot0, shot1, grid.arrays, sweeps(gamma, tol, rounds), v0, v1, policy
     )
-    return value_of(grid, v0, v1, policy, sweeps, residual, passes)
+    return value_of(grid, v0, v1, policy, done, residual, passes)
 
 
 def start_arrays(grid: Grid, start: BallControlValue | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -139,10 +151,10 @@ def start_arrays(grid: Grid, start: BallControlValue | None) -> tuple[np.ndarray
 
 
 def value_of(
-    grid: Grid, v0: np.ndarray, v1: np.ndarray, policy: np.ndarray, sweeps: int, residual: float, passes: int
+    grid: Grid, v0: np.ndarray, v1: np.ndarray, policy: np.ndarray, done: int, residual: float, passes: int
 ) -> BallControlValue:
-    """The solver's result as a value (its arrays made read-only)."""
+    """The solver's result as a value (its arrays made read-only); ``done``: the sweeps it took."""
     v0.setflags(write=False)
     v1.setflags(write=False)
     policy.setflags(write=False)
-    return _value(grid, v0, v1, sweeps, residual, policy, passes)
+    return _value(grid, v0, v1, done, residual, policy, passes)

@@ -124,16 +124,14 @@ def position_in_team(
     ``support``: when neither best kick lands in the field, weigh the best in-field ones
     instead (:func:`support_kicks`; off: MODEL.md).
     """
-    g = value.grid
     best, worst = kicks.best, kicks.worst
     if support:
         instead = support_kicks(kicks)
         if instead is not None:
             best, worst = instead
     x, y, q, n = kernels.position_robot(
-        own_xy, me, opp_xy, rho, field.half_length, field.half_width,
-        _LATTICE, SEGMENT_SAMPLES, kicks.targets, kicks.q_us, kicks.q_them, kicks.outcomes,
-        best, worst, value.own, value.opp, g.x0, g.y0, g.dx, g.dy, p_now, TIE,
+        own_xy, me, opp_xy, rho, _LATTICE, SEGMENT_SAMPLES, value.grid.arrays, value.layers,
+        kicks.table, best, worst, p_now, TIE,
     )
     t = kicks.targets
     d_max = math.hypot(x - t[best, 0], y - t[best, 1])

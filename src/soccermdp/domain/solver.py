@@ -37,11 +37,12 @@ and ~15 passes where plain value iteration takes ~20 sweeps
 from __future__ import annotations
 
 import math
+from typing import Any, NamedTuple
 
 import numpy as np
 from numba import njit
 
-from soccermdp.domain.kernels import control_grid, extreme_kicks, kick_values, nearest
+from soccermdp.domain.kernels import GridArrays, KickSet, control_grid, extreme_kicks, kick_values, nearest
 
 # numba's own typing of these kernels is the contract; mypy sees plain functions.
 
@@ -51,6 +52,20 @@ ROUNDS = 12
 PASSES = 8
 #: ... and fewer once a pass changes the values by less than this fraction of the tolerance.
 PASS_TOL = 0.1
+
+
+class Sweeps(NamedTuple):
+    """How a solve sweeps: discount ``gamma``, stopping tolerance ``tol``, at most ``max_iter``
+    sweeps, ``rounds`` of them with up to ``passes`` policy-evaluation passes after each (fewer
+    once a pass changes the values by less than ``pass_tol`` x ``tol``).  Passed packed
+    (:func:`soccermdp.domain.kernels.pack`; :func:`soccermdp.domain.mdp.sweeps` builds it)."""
+
+    gamma: float
+    tol: float
+    max_iter: int
+    rounds: int
+    passes: int
+    pass_tol: float
 
 
 @njit(cache=True, fastmath={"nnan"})
@@ -263,64 +278,44 @@ def _evaluate(
 
 @njit(cache=True)
 def solve(
-    xs: np.ndarray,
-    ys: np.ndarray,
+    grid: tuple[Any, ...],
     own: np.ndarray,
     opp: np.ndarray,
-    goal_for: np.ndarray,
-    goal_against: np.ndarray,
-    span_di: np.ndarray,
-    span_w: np.ndarray,
-    imax_hi: int,
-    imin_lo: int,
-    gamma: float,
-    tol: float,
-    max_iter: int,
+    sweeps: tuple[Any, ...],
     v0: np.ndarray,
     v1: np.ndarray,
     policy: np.ndarray,
-    rounds: int,
-    passes: int,
-    pass_tol: float,
 ) -> tuple[int, int, float]:
     """Solve in place on (v0, v1) and ``policy`` (2, nx, ny); returns (sweeps, passes, last change).
 
-    ``xs``/``ys``: the cell centres; ``own``/``opp``: (n, 2) robot positions, whose races
-    to every centre give p_own and p_opp.  ``policy``: where to look first for each cell's
-    extremum (a warm start's policies; any int64 values will do: they are checked), and
-    the greedy policies of the last round on return.  ``rounds``/``passes``/``pass_tol``:
-    see the module docstring (``rounds = 0``: plain value iteration).
+    ``grid``: a :class:`~soccermdp.domain.kernels.GridArrays`; ``own``/``opp``: (n, 2) robot
+    positions, whose races to every cell centre give p_own and p_opp; ``sweeps``: a
+    :class:`Sweeps`.  ``policy``: where to look first for each cell's extremum (a warm
+    start's policies; any int64 values will do: they are checked), and the greedy policies
+    of the last round on return.  ``rounds``/``passes``/``pass_tol``: see the module
+    docstring (``rounds = 0``: plain value iteration).
     """
-    p, q = control_grid(xs, ys, own, opp)
-    return solve_control(
-        p, q, goal_for, goal_against, span_di, span_w, imax_hi, imin_lo, gamma, tol, max_iter,
-        v0, v1, policy, rounds, passes, pass_tol,
-    )
+    g = GridArrays(*grid)
+    p, q = control_grid(g.xs, g.ys, own, opp)
+    return solve_control(p, q, g, sweeps, v0, v1, policy)
 
 
 @njit(cache=True)
 def solve_control(
     p: np.ndarray,
     q: np.ndarray,
-    goal_for: np.ndarray,
-    goal_against: np.ndarray,
-    span_di: np.ndarray,
-    span_w: np.ndarray,
-    imax_hi: int,
-    imin_lo: int,
-    gamma: float,
-    tol: float,
-    max_iter: int,
+    grid: tuple[Any, ...],
+    sweeps: tuple[Any, ...],
     v0: np.ndarray,
     v1: np.ndarray,
     policy: np.ndarray,
-    rounds: int,
-    passes: int,
-    pass_tol: float,
 ) -> tuple[int, int, float]:
     """:func:`solve` on a given control grid: ``p``/``q`` (nx, ny) the probabilities that
     the own team / the opponents play the ball next from each cell (MODEL.md's race by
     distance in :func:`solve`; a learned model's in :mod:`soccermdp.domain.learning`)."""
+    g, sw = GridArrays(*grid), Sweeps(*sweeps)
+    goal_for, goal_against, span_di, span_w = g.goal_for, g.goal_against, g.span_di, g.span_w
+    gamma, tol, rounds, passes, pass_tol = sw.gamma, sw.tol, sw.rounds, sw.passes, sw.pass_tol
     pol0, pol1 = policy[0], policy[1]
     nx, ny = p.shape
     e = np.empty((nx, ny))
@@ -335,14 +330,14 @@ def solve_control(
     pf, qf, gff, gaf = p.reshape(n), q.reshape(n), goal_for.reshape(n), goal_against.reshape(n)
     p0f, p1f, v0f, v1f = pol0.reshape(n), pol1.reshape(n), v0.reshape(n), v1.reshape(n)
     change = math.inf
-    sweeps = 0
+    done = 0
     evaluations = 0
-    while sweeps < max_iter:
-        sweeps += 1
+    while done < sw.max_iter:
+        done += 1
         for i in range(nx):
             for j in range(ny):
                 e[i, j] = p[i, j] * v0[i, j] + q[i, j] * v1[i, j]
-        _backup(e, span_di, span_w, imax_hi, imin_lo, hi, lo, hh, hl, fh, fl)
+        _backup(e, span_di, span_w, g.imax_hi, g.imin_lo, hi, lo, hh, hl, fh, fl)
         change = 0.0
         for i in range(nx):
             for j in range(ny):
@@ -358,69 +353,45 @@ def solve_control(
                 v1[i, j] = n1
         if change < tol:
             break
-        if sweeps < rounds:  # the greedy policies of this sweep's E, evaluated before the next
+        if done < rounds:  # the greedy policies of this sweep's E, evaluated before the next
             _repair(e, hi, pol0, goal_for, span_di, span_w, half)
             _repair(e, lo, pol1, goal_against, span_di, span_w, half)
             for _ in range(passes):
                 evaluations += 1
                 if _evaluate(pf, qf, gff, gaf, p0f, p1f, v0f, v1f, gamma) < pass_tol * tol:
                     break
-    return sweeps, evaluations, change
+    return done, evaluations, change
 
 
 @njit(cache=True)
 def solve_and_kick(
-    xs: np.ndarray,
-    ys: np.ndarray,
+    grid: tuple[Any, ...],
     own: np.ndarray,
     opp: np.ndarray,
-    goal_for: np.ndarray,
-    goal_against: np.ndarray,
-    span_di: np.ndarray,
-    span_w: np.ndarray,
-    imax_hi: int,
-    imin_lo: int,
-    gamma: float,
-    tol: float,
-    max_iter: int,
+    sweeps: tuple[Any, ...],
     v0: np.ndarray,
     v1: np.ndarray,
     policy: np.ndarray,
-    rounds: int,
-    passes: int,
-    pass_tol: float,
     bx: float,
     by: float,
-    dists: np.ndarray,
-    thetas: np.ndarray,
-    half_length: float,
-    half_width: float,
-    half_goal: float,
-    x0: float,
-    y0: float,
-    dx: float,
-    dy: float,
+    kicks: tuple[Any, ...],
 ) -> tuple[int, int, float, np.ndarray, np.ndarray, np.ndarray, np.ndarray, int, int, float, float]:
-    """:func:`solve`, then the kick table from (bx, by) on its value, then both teams'
-    distances to the ball: what every decision needs first, in one call.
+    """:func:`solve`, then the kick table of ``kicks`` (a :class:`~soccermdp.domain.kernels.KickSet`)
+    from (bx, by) on its value, then both teams' distances to the ball: what every decision
+    needs first, in one call.
 
     Returns (sweeps, passes, change) of the solve, then the kick table of
-    :func:`kernels.kick_values` (the grid's first centre ``x0``, ``y0`` and cell size
-    ``dx``, ``dy`` for the interpolation) with its best and worst kick
-    (:func:`kernels.extreme_kicks`), then the nearest own and opponent distances to the ball.  The numbers
-    are those of the separate calls (the same compiled code, in the same order).
+    :func:`kernels.kick_values` with its best and worst kick (:func:`kernels.extreme_kicks`),
+    then the nearest own and opponent distances to the ball.  The numbers are those of the
+    separate calls (the same compiled code, in the same order).
     """
-    sweeps, evaluations, change = solve(
-        xs, ys, own, opp, goal_for, goal_against, span_di, span_w, imax_hi, imin_lo, gamma, tol,
-        max_iter, v0, v1, policy, rounds, passes, pass_tol,
-    )
-    tgt, q_us, q_them, kind = kick_values(
-        bx, by, dists, thetas, half_length, half_width, half_goal, v0, v1, x0, y0, dx, dy, own, opp
-    )
+    done, evaluations, change = solve(grid, own, opp, sweeps, v0, v1, policy)
+    tgt, q_us, q_them, kind = kick_values(bx, by, kicks, grid, (v0, v1), own, opp)
+    dists = KickSet(*kicks).distances
     best, worst = extreme_kicks(q_us, q_them, dists.shape[0], dists)
     d_own = nearest(own, bx, by)
     d_opp = nearest(opp, bx, by)
-    return sweeps, evaluations, change, tgt, q_us, q_them, kind, best, worst, d_own, d_opp
+    return done, evaluations, change, tgt, q_us, q_them, kind, best, worst, d_own, d_opp
 
 
 @njit(cache=True)
@@ -429,17 +400,11 @@ def solve_shots(
     q: np.ndarray,
     shot0: np.ndarray,
     shot1: np.ndarray,
-    span_di: np.ndarray,
-    span_w: np.ndarray,
-    gamma: float,
-    tol: float,
-    max_iter: int,
+    grid: tuple[Any, ...],
+    sweeps: tuple[Any, ...],
     v0: np.ndarray,
     v1: np.ndarray,
     policy: np.ndarray,
-    rounds: int,
-    passes: int,
-    pass_tol: float,
 ) -> tuple[int, int, float]:
     """:func:`solve_control` where a shot at goal is worth what it is expected to score:
     ``V(a, 0) = max(gamma shot0(a), max over reachable b of gamma E(b))`` and
@@ -449,6 +414,9 @@ def solve_shots(
     evaluation and stopping rule as :func:`solve_control`; a cell whose greedy choice is the
     shot keeps its value in the evaluation passes.
     """
+    g, sw = GridArrays(*grid), Sweeps(*sweeps)
+    span_di, span_w = g.span_di, g.span_w
+    gamma, tol, rounds, passes, pass_tol = sw.gamma, sw.tol, sw.rounds, sw.passes, sw.pass_tol
     pol0, pol1 = policy[0], policy[1]
     nx, ny = p.shape
     e = np.empty((nx, ny))
@@ -465,10 +433,10 @@ def solve_shots(
     pf, qf, s0f, s1f = p.reshape(n), q.reshape(n), shoot0.reshape(n), shoot1.reshape(n)
     p0f, p1f, v0f, v1f = pol0.reshape(n), pol1.reshape(n), v0.reshape(n), v1.reshape(n)
     change = math.inf
-    sweeps = 0
+    done = 0
     evaluations = 0
-    while sweeps < max_iter:
-        sweeps += 1
+    while done < sw.max_iter:
+        done += 1
         for i in range(nx):
             for j in range(ny):
                 e[i, j] = p[i, j] * v0[i, j] + q[i, j] * v1[i, j]
@@ -494,11 +462,11 @@ def solve_shots(
                 v1[i, j] = n1
         if change < tol:
             break
-        if sweeps < rounds:
+        if done < rounds:
             _repair(e, hi, pol0, shoot0, span_di, span_w, half)
             _repair(e, lo, pol1, shoot1, span_di, span_w, half)
             for _ in range(passes):
                 evaluations += 1
                 if _evaluate(pf, qf, s0f, s1f, p0f, p1f, v0f, v1f, gamma) < pass_tol * tol:
                     break
-    return sweeps, evaluations, change
+    return done, evaluations, change

@@ -9,7 +9,8 @@ import pytest
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
-from soccermdp.domain.config import FieldSpec
+from soccermdp.domain.config import DecisionParams, FieldSpec
+from soccermdp.domain.grid import grid_for
 from soccermdp.domain.kernels import kick_values
 from soccermdp.domain.learning import features as ft
 from soccermdp.domain.learning.samples import KickSamples, PossessionSamples
@@ -99,11 +100,10 @@ def f_opp_time(opp: np.ndarray) -> float:
 def test_kick_geometry_decides_as_the_decision_core(bx: float, by: float, angle: float, dist: float) -> None:
     """Goal, own goal, out and in-field as kernels.kick_values (the paper's kick table) decides
     them, for a ball on the field (the decision clamps it there)."""
-    v = np.zeros((12, 8))
+    grid = grid_for(FIELD, DecisionParams(cell=0.5))
+    v = np.zeros(grid.shape)
     xy = np.zeros((0, 2))
-    _, _, _, kind = kick_values(
-        bx, by, np.array([dist]), np.array([angle]), 3.0, 2.0, 0.7, v, v, -2.75, -1.75, 0.5, 0.5, xy, xy
-    )
+    _, _, _, kind = kick_values(bx, by, (np.array([angle]), np.array([dist])), grid.arrays, (v, v), xy, xy)
     g = ft.kick_geometry(np.array([[bx, by]]), np.array([angle]), np.array([dist]), FIELD)
     assert int(g.kind[0]) == int(kind[0])
     assert (g.goal[0], g.own_goal[0], g.out[0]) == (kind[0] == 1, kind[0] == -1, kind[0] == 2)

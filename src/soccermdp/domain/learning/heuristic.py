@@ -28,6 +28,20 @@ from soccermdp.domain import kernels
 from soccermdp.domain.learning.samples import KickOutcome, KickSamples, LogGeometry, PossessionSamples
 
 _DUMMY_V = np.zeros((2, 2))  # kick_values' value grids: only its targets and outcome codes are used
+_CENTRES = np.array([-0.5, 0.5])
+_NO_GOAL = np.zeros((2, 2), np.bool_)
+_NO_SPANS = np.zeros(0, np.int64)
+
+
+@njit(cache=True)
+def _field(hl: float, hw: float, hg: float) -> tuple[object, ...]:  # pragma: no cover - compiled
+    """kick_values' grid on a field of these half sizes: 2 x 2 unit cells round the origin
+    (their values, ``_DUMMY_V``, enter only the Q this module ignores)."""
+    return kernels.GridArrays(
+        xs=_CENTRES, ys=_CENTRES, x0=-0.5, y0=-0.5, dx=1.0, dy=1.0, goal_for=_NO_GOAL,
+        goal_against=_NO_GOAL, span_di=_NO_SPANS, span_w=_NO_SPANS, imax_hi=2, imin_lo=0,
+        half_length=hl, half_width=hw, half_goal=hg,
+    )
 
 
 @njit(cache=True)
@@ -61,7 +75,7 @@ def _kick_probs(  # pragma: no cover - compiled
         d[0] = distance[i]
         a[0] = angle[i]
         tgt, _, _, kind = kernels.kick_values(
-            ball[i, 0], ball[i, 1], d, a, hl[i], hw[i], hg[i], v, v, -0.5, -0.5, 1.0, 1.0, own[i], opp[i]
+            ball[i, 0], ball[i, 1], (a, d), _field(hl[i], hw[i], hg[i]), (v, v), own[i], opp[i]
         )
         k = kind[0]
         if k == 1:
