@@ -40,7 +40,8 @@ import math
 from typing import Any, NamedTuple
 
 import numpy as np
-from numba import njit
+from numba import njit, types
+from numba.extending import overload
 
 from soccermdp.domain.kernels import GridArrays, KickSet, control_grid, extreme_kicks, kick_values, nearest
 
@@ -313,8 +314,110 @@ def solve_control(
     """:func:`solve` on a given control grid: ``p``/``q`` (nx, ny) the probabilities that
     the own team / the opponents play the ball next from each cell (MODEL.md's race by
     distance in :func:`solve`; a learned model's in :mod:`soccermdp.domain.learning`)."""
+    return _iterate(p, q, grid, sweeps, v0, v1, policy, None)
+
+
+def _rules(g: GridArrays, shots: Any, nx: int, ny: int) -> tuple[np.ndarray, np.ndarray, int, int]:
+    """(fixed0, fixed1, imax_hi, imin_lo) of a solve: which cells keep their value in the
+    evaluation passes, and the columns whose max / min :func:`_backup` computes.  Compiled
+    by its overload, one version per kind of ``shots``."""
+    raise NotImplementedError  # pragma: no cover - only its compiled overload runs
+
+
+@overload(_rules)
+def _rules_compiled(g: Any, shots: Any, nx: Any, ny: Any) -> Any:
+    if isinstance(shots, types.NoneType):  # MODEL.md: a cell that reaches a goal is fixed at +-gamma
+
+        def goals(g: Any, shots: Any, nx: Any, ny: Any) -> Any:
+            return g.goal_for, g.goal_against, g.imax_hi, g.imin_lo
+
+        return goals
+
+    def shot(g: Any, shots: Any, nx: Any, ny: Any) -> Any:  # fixed while the shot is best; no column is
+        return np.zeros((nx, ny), np.bool_), np.zeros((nx, ny), np.bool_), nx, 0
+
+    return shot
+
+
+def _bellman(
+    gamma: float, hi: np.ndarray, lo: np.ndarray, v0: np.ndarray, v1: np.ndarray,
+    fixed0: np.ndarray, fixed1: np.ndarray, shots: Any,
+) -> float:
+    """One sweep's new values in place from the disk extrema ``hi``/``lo``; returns the
+    largest change.  Compiled by its overload, one version per kind of ``shots``."""
+    raise NotImplementedError  # pragma: no cover - only its compiled overload runs
+
+
+@overload(_bellman)
+def _bellman_compiled(
+    gamma: Any, hi: Any, lo: Any, v0: Any, v1: Any, fixed0: Any, fixed1: Any, shots: Any
+) -> Any:
+    if isinstance(shots, types.NoneType):
+
+        def goals(
+            gamma: Any, hi: Any, lo: Any, v0: Any, v1: Any, fixed0: Any, fixed1: Any, shots: Any
+        ) -> Any:
+            nx, ny = hi.shape
+            change = 0.0
+            for i in range(nx):
+                for j in range(ny):
+                    n0 = gamma if fixed0[i, j] else gamma * hi[i, j]
+                    n1 = -gamma if fixed1[i, j] else gamma * lo[i, j]
+                    d0 = abs(n0 - v0[i, j])
+                    d1 = abs(n1 - v1[i, j])
+                    if d0 > change:
+                        change = d0
+                    if d1 > change:
+                        change = d1
+                    v0[i, j] = n0
+                    v1[i, j] = n1
+            return change
+
+        return goals
+
+    def shot(gamma: Any, hi: Any, lo: Any, v0: Any, v1: Any, fixed0: Any, fixed1: Any, shots: Any) -> Any:
+        shot0, shot1 = shots
+        nx, ny = hi.shape
+        change = 0.0
+        for i in range(nx):
+            for j in range(ny):
+                m0 = gamma * hi[i, j]
+                m1 = gamma * lo[i, j]
+                g0 = gamma * shot0[i, j]
+                g1 = gamma * shot1[i, j]
+                fixed0[i, j] = g0 >= m0
+                fixed1[i, j] = g1 <= m1
+                n0 = g0 if fixed0[i, j] else m0
+                n1 = g1 if fixed1[i, j] else m1
+                d0 = abs(n0 - v0[i, j])
+                d1 = abs(n1 - v1[i, j])
+                if d0 > change:
+                    change = d0
+                if d1 > change:
+                    change = d1
+                v0[i, j] = n0
+                v1[i, j] = n1
+        return change
+
+    return shot
+
+
+@njit(cache=True)
+def _iterate(
+    p: np.ndarray,
+    q: np.ndarray,
+    grid: tuple[Any, ...],
+    sweeps: tuple[Any, ...],
+    v0: np.ndarray,
+    v1: np.ndarray,
+    policy: np.ndarray,
+    shots: tuple[np.ndarray, np.ndarray] | None,
+) -> tuple[int, int, float]:
+    """The sweeps and evaluation passes of :func:`solve_control` (``shots`` None) and of
+    :func:`solve_shots` (``shots`` = (shot0, shot1)); :func:`_rules` and :func:`_bellman`
+    are where the two differ."""
     g, sw = GridArrays(*grid), Sweeps(*sweeps)
-    goal_for, goal_against, span_di, span_w = g.goal_for, g.goal_against, g.span_di, g.span_w
+    span_di, span_w = g.span_di, g.span_w
     gamma, tol, rounds, passes, pass_tol = sw.gamma, sw.tol, sw.rounds, sw.passes, sw.pass_tol
     pol0, pol1 = policy[0], policy[1]
     nx, ny = p.shape
@@ -325,9 +428,10 @@ def solve_control(
     hl = np.empty((nx, ny))
     fh = np.empty((nx, ny))
     fl = np.empty((nx, ny))
+    fixed0, fixed1, imax_hi, imin_lo = _rules(g, shots, nx, ny)
     half = _half_widths(span_di, span_w)
     n = nx * ny
-    pf, qf, gff, gaf = p.reshape(n), q.reshape(n), goal_for.reshape(n), goal_against.reshape(n)
+    pf, qf, f0f, f1f = p.reshape(n), q.reshape(n), fixed0.reshape(n), fixed1.reshape(n)
     p0f, p1f, v0f, v1f = pol0.reshape(n), pol1.reshape(n), v0.reshape(n), v1.reshape(n)
     change = math.inf
     done = 0
@@ -337,28 +441,16 @@ def solve_control(
         for i in range(nx):
             for j in range(ny):
                 e[i, j] = p[i, j] * v0[i, j] + q[i, j] * v1[i, j]
-        _backup(e, span_di, span_w, g.imax_hi, g.imin_lo, hi, lo, hh, hl, fh, fl)
-        change = 0.0
-        for i in range(nx):
-            for j in range(ny):
-                n0 = gamma if goal_for[i, j] else gamma * hi[i, j]
-                n1 = -gamma if goal_against[i, j] else gamma * lo[i, j]
-                d0 = abs(n0 - v0[i, j])
-                d1 = abs(n1 - v1[i, j])
-                if d0 > change:
-                    change = d0
-                if d1 > change:
-                    change = d1
-                v0[i, j] = n0
-                v1[i, j] = n1
+        _backup(e, span_di, span_w, imax_hi, imin_lo, hi, lo, hh, hl, fh, fl)
+        change = _bellman(gamma, hi, lo, v0, v1, fixed0, fixed1, shots)
         if change < tol:
             break
         if done < rounds:  # the greedy policies of this sweep's E, evaluated before the next
-            _repair(e, hi, pol0, goal_for, span_di, span_w, half)
-            _repair(e, lo, pol1, goal_against, span_di, span_w, half)
+            _repair(e, hi, pol0, fixed0, span_di, span_w, half)
+            _repair(e, lo, pol1, fixed1, span_di, span_w, half)
             for _ in range(passes):
                 evaluations += 1
-                if _evaluate(pf, qf, gff, gaf, p0f, p1f, v0f, v1f, gamma) < pass_tol * tol:
+                if _evaluate(pf, qf, f0f, f1f, p0f, p1f, v0f, v1f, gamma) < pass_tol * tol:
                     break
     return done, evaluations, change
 
@@ -414,59 +506,4 @@ def solve_shots(
     evaluation and stopping rule as :func:`solve_control`; a cell whose greedy choice is the
     shot keeps its value in the evaluation passes.
     """
-    g, sw = GridArrays(*grid), Sweeps(*sweeps)
-    span_di, span_w = g.span_di, g.span_w
-    gamma, tol, rounds, passes, pass_tol = sw.gamma, sw.tol, sw.rounds, sw.passes, sw.pass_tol
-    pol0, pol1 = policy[0], policy[1]
-    nx, ny = p.shape
-    e = np.empty((nx, ny))
-    hi = np.empty((nx, ny))
-    lo = np.empty((nx, ny))
-    hh = np.empty((nx, ny))
-    hl = np.empty((nx, ny))
-    fh = np.empty((nx, ny))
-    fl = np.empty((nx, ny))
-    shoot0 = np.zeros((nx, ny), np.bool_)
-    shoot1 = np.zeros((nx, ny), np.bool_)
-    half = _half_widths(span_di, span_w)
-    n = nx * ny
-    pf, qf, s0f, s1f = p.reshape(n), q.reshape(n), shoot0.reshape(n), shoot1.reshape(n)
-    p0f, p1f, v0f, v1f = pol0.reshape(n), pol1.reshape(n), v0.reshape(n), v1.reshape(n)
-    change = math.inf
-    done = 0
-    evaluations = 0
-    while done < sw.max_iter:
-        done += 1
-        for i in range(nx):
-            for j in range(ny):
-                e[i, j] = p[i, j] * v0[i, j] + q[i, j] * v1[i, j]
-        _backup(e, span_di, span_w, nx, 0, hi, lo, hh, hl, fh, fl)
-        change = 0.0
-        for i in range(nx):
-            for j in range(ny):
-                m0 = gamma * hi[i, j]
-                m1 = gamma * lo[i, j]
-                g0 = gamma * shot0[i, j]
-                g1 = gamma * shot1[i, j]
-                shoot0[i, j] = g0 >= m0
-                shoot1[i, j] = g1 <= m1
-                n0 = g0 if shoot0[i, j] else m0
-                n1 = g1 if shoot1[i, j] else m1
-                d0 = abs(n0 - v0[i, j])
-                d1 = abs(n1 - v1[i, j])
-                if d0 > change:
-                    change = d0
-                if d1 > change:
-                    change = d1
-                v0[i, j] = n0
-                v1[i, j] = n1
-        if change < tol:
-            break
-        if done < rounds:
-            _repair(e, hi, pol0, shoot0, span_di, span_w, half)
-            _repair(e, lo, pol1, shoot1, span_di, span_w, half)
-            for _ in range(passes):
-                evaluations += 1
-                if _evaluate(pf, qf, s0f, s1f, p0f, p1f, v0f, v1f, gamma) < pass_tol * tol:
-                    break
-    return done, evaluations, change
+    return _iterate(p, q, grid, sweeps, v0, v1, policy, (shot0, shot1))
