@@ -333,71 +333,47 @@ def _rules_compiled(g: Any, shots: Any, nx: Any, ny: Any) -> Any:
 
         return goals
 
-    def shot(g: Any, shots: Any, nx: Any, ny: Any) -> Any:  # fixed while the shot is best; no column is
+    def shot(g: Any, shots: Any, nx: Any, ny: Any) -> Any:  # nothing fixed in advance (see _cell)
         return np.zeros((nx, ny), np.bool_), np.zeros((nx, ny), np.bool_), nx, 0
 
     return shot
 
 
-def _bellman(
-    gamma: float, hi: np.ndarray, lo: np.ndarray, v0: np.ndarray, v1: np.ndarray,
-    fixed0: np.ndarray, fixed1: np.ndarray, shots: Any,
-) -> float:
-    """One sweep's new values in place from the disk extrema ``hi``/``lo``; returns the
-    largest change.  Compiled by its overload, one version per kind of ``shots``."""
+def _cell(
+    gamma: float, hi: np.ndarray, lo: np.ndarray, fixed0: np.ndarray, fixed1: np.ndarray, shots: Any,
+    i: int, j: int,
+) -> tuple[float, float]:
+    """Cell (i, j)'s new (V0, V1) from the disk extrema ``hi``/``lo`` of this sweep.  Compiled
+    by its overload (inlined), one version per kind of ``shots``."""
     raise NotImplementedError  # pragma: no cover - only its compiled overload runs
 
 
-@overload(_bellman)
-def _bellman_compiled(
-    gamma: Any, hi: Any, lo: Any, v0: Any, v1: Any, fixed0: Any, fixed1: Any, shots: Any
+@overload(_cell, inline="always")
+def _cell_compiled(
+    gamma: Any, hi: Any, lo: Any, fixed0: Any, fixed1: Any, shots: Any, i: Any, j: Any
 ) -> Any:
-    if isinstance(shots, types.NoneType):
+    if isinstance(shots, types.NoneType):  # a cell that reaches a goal is worth +-gamma
 
         def goals(
-            gamma: Any, hi: Any, lo: Any, v0: Any, v1: Any, fixed0: Any, fixed1: Any, shots: Any
+            gamma: Any, hi: Any, lo: Any, fixed0: Any, fixed1: Any, shots: Any, i: Any, j: Any
         ) -> Any:
-            nx, ny = hi.shape
-            change = 0.0
-            for i in range(nx):
-                for j in range(ny):
-                    n0 = gamma if fixed0[i, j] else gamma * hi[i, j]
-                    n1 = -gamma if fixed1[i, j] else gamma * lo[i, j]
-                    d0 = abs(n0 - v0[i, j])
-                    d1 = abs(n1 - v1[i, j])
-                    if d0 > change:
-                        change = d0
-                    if d1 > change:
-                        change = d1
-                    v0[i, j] = n0
-                    v1[i, j] = n1
-            return change
+            n0 = gamma if fixed0[i, j] else gamma * hi[i, j]
+            n1 = -gamma if fixed1[i, j] else gamma * lo[i, j]
+            return n0, n1
 
         return goals
 
-    def shot(gamma: Any, hi: Any, lo: Any, v0: Any, v1: Any, fixed0: Any, fixed1: Any, shots: Any) -> Any:
-        shot0, shot1 = shots
-        nx, ny = hi.shape
-        change = 0.0
-        for i in range(nx):
-            for j in range(ny):
-                m0 = gamma * hi[i, j]
-                m1 = gamma * lo[i, j]
-                g0 = gamma * shot0[i, j]
-                g1 = gamma * shot1[i, j]
-                fixed0[i, j] = g0 >= m0
-                fixed1[i, j] = g1 <= m1
-                n0 = g0 if fixed0[i, j] else m0
-                n1 = g1 if fixed1[i, j] else m1
-                d0 = abs(n0 - v0[i, j])
-                d1 = abs(n1 - v1[i, j])
-                if d0 > change:
-                    change = d0
-                if d1 > change:
-                    change = d1
-                v0[i, j] = n0
-                v1[i, j] = n1
-        return change
+    def shot(gamma: Any, hi: Any, lo: Any, fixed0: Any, fixed1: Any, shots: Any, i: Any, j: Any) -> Any:
+        shot0, shot1 = shots  # the better of the shot and the best kick; a cell is fixed while its shot is
+        m0 = gamma * hi[i, j]
+        m1 = gamma * lo[i, j]
+        g0 = gamma * shot0[i, j]
+        g1 = gamma * shot1[i, j]
+        fixed0[i, j] = g0 >= m0
+        fixed1[i, j] = g1 <= m1
+        n0 = g0 if fixed0[i, j] else m0
+        n1 = g1 if fixed1[i, j] else m1
+        return n0, n1
 
     return shot
 
@@ -414,8 +390,8 @@ def _iterate(
     shots: tuple[np.ndarray, np.ndarray] | None,
 ) -> tuple[int, int, float]:
     """The sweeps and evaluation passes of :func:`solve_control` (``shots`` None) and of
-    :func:`solve_shots` (``shots`` = (shot0, shot1)); :func:`_rules` and :func:`_bellman`
-    are where the two differ."""
+    :func:`solve_shots` (``shots`` = (shot0, shot1)); :func:`_rules` and :func:`_cell` are
+    where the two differ."""
     g, sw = GridArrays(*grid), Sweeps(*sweeps)
     span_di, span_w = g.span_di, g.span_w
     gamma, tol, rounds, passes, pass_tol = sw.gamma, sw.tol, sw.rounds, sw.passes, sw.pass_tol
@@ -442,7 +418,18 @@ def _iterate(
             for j in range(ny):
                 e[i, j] = p[i, j] * v0[i, j] + q[i, j] * v1[i, j]
         _backup(e, span_di, span_w, imax_hi, imin_lo, hi, lo, hh, hl, fh, fl)
-        change = _bellman(gamma, hi, lo, v0, v1, fixed0, fixed1, shots)
+        change = 0.0
+        for i in range(nx):
+            for j in range(ny):
+                n0, n1 = _cell(gamma, hi, lo, fixed0, fixed1, shots, i, j)
+                d0 = abs(n0 - v0[i, j])
+                d1 = abs(n1 - v1[i, j])
+                if d0 > change:
+                    change = d0
+                if d1 > change:
+                    change = d1
+                v0[i, j] = n0
+                v1[i, j] = n1
         if change < tol:
             break
         if done < rounds:  # the greedy policies of this sweep's E, evaluated before the next
