@@ -73,8 +73,8 @@ def test_the_one_call_path_gives_the_numbers_of_the_separate_steps(c: strat.Case
 @settings(max_examples=20, deadline=None)
 @given(strat.situations())
 def test_the_bundles_a_decision_hands_the_kernels_name_its_own_arrays(c: strat.Case) -> None:
-    """What decide() passes packed (kick set, sweeps, value layers, kick table) is, read back by
-    the kernels' names, the parameters' and the decision's own arrays and numbers."""
+    """What decide() passes packed (kick set, sweeps, warm start, value layers, kick table) is,
+    read back by the kernels' names, the parameters' and the decision's own arrays and numbers."""
     s = strat.to_situation(c)
     d = decide(s)
     ks = kernels.KickSet(*kick_set(s.params))
@@ -85,6 +85,11 @@ def test_the_bundles_a_decision_hands_the_kernels_name_its_own_arrays(c: strat.C
         gamma=s.params.gamma, tol=VALUE_TOLERANCE, max_iter=mdp.max_sweeps(s.params.gamma),
         rounds=solver.ROUNDS, passes=solver.PASSES, pass_tol=solver.PASS_TOL,
     )
+    work = solver.Solution(*mdp.start_arrays(d.value.grid, d.value))
+    assert d.value.policy is not None
+    for mine, theirs in ((work.v0, d.value.own), (work.v1, d.value.opp), (work.policy, d.value.policy)):
+        assert np.array_equal(mine, theirs)
+        assert mine.flags.writeable  # a copy to work on: the start stays as it was
     layers = kernels.ValueLayers(*d.value.layers)
     assert layers.own is d.value.own
     assert layers.opp is d.value.opp

@@ -120,14 +120,14 @@ def _solve_and_kick(
     params = situation.params
     z = clamp_ball(situation.field, situation.ball)
     kicks = kick_set(params)
-    v0, v1, policy = mdp.start_arrays(grid, start)
+    work = mdp.start_arrays(grid, start)
     done, passes, residual, targets, q_us, q_them, outcomes, best, worst, d_own, d_opp = (
         solver.solve_and_kick(
-            grid.arrays, situation.own_xy, situation.opp_xy, mdp.sweeps(params.gamma, VALUE_TOLERANCE),
-            v0, v1, policy, z.x, z.y, kicks,
+            situation.own_xy, situation.opp_xy, grid.arrays, mdp.sweeps(params.gamma, VALUE_TOLERANCE),
+            work, z.x, z.y, kicks,
         )
     )
-    value = mdp.value_of(grid, v0, v1, policy, done, residual, passes)
+    value = mdp.value_of(grid, *work, done, residual, passes)
     angles, dists = kicks
     evaluation = kick_evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)
     return value, evaluation, d_own, d_opp

@@ -92,11 +92,7 @@ def solve(
     ``rounds``: full sweeps with policy evaluation in between (0: plain value
     iteration, MODEL.md's sweeps one after the other); see :mod:`soccermdp.domain.solver`.
     """
-    v0, v1, policy = start_arrays(grid, start)
-    done, passes, residual = solver.solve(
-        grid.arrays, own_xy, opp_xy, sweeps(gamma, tol, rounds), v0, v1, policy
-    )
-    return value_of(grid, v0, v1, policy, done, residual, passes)
+    return _solved(solver.solve, (own_xy, opp_xy), grid, gamma, start, tol, rounds)
 
 
 def solve_control(
@@ -110,11 +106,7 @@ def solve_control(
 ) -> BallControlValue:
     """:func:`solve` with a given control grid: ``p``/``q`` (nx, ny) P(own / opponents play
     the ball next from each cell), e.g. a learned model's (:mod:`soccermdp.domain.learning`)."""
-    v0, v1, policy = start_arrays(grid, start)
-    done, passes, residual = solver.solve_control(
-        p, q, grid.arrays, sweeps(gamma, tol, rounds), v0, v1, policy
-    )
-    return value_of(grid, v0, v1, policy, done, residual, passes)
+    return _solved(solver.solve_control, (p, q), grid, gamma, start, tol, rounds)
 
 
 def solve_shots(
@@ -130,16 +122,24 @@ def solve_shots(
 ) -> BallControlValue:
     """:func:`solve_control` with shots worth what they are expected to score
     (:func:`soccermdp.domain.solver.solve_shots`): ``shot0``/``shot1`` (nx, ny)."""
-    v0, v1, policy = start_arrays(grid, start)
-    done, passes, residual = solver.solve_shots(
-        p, q, shot0, shot1, grid.arrays, sweeps(gamma, tol, rounds), v0, v1, policy
-    )
-    return value_of(grid, v0, v1, policy, done, residual, passes)
+    return _solved(solver.solve_shots, (p, q, shot0, shot1), grid, gamma, start, tol, rounds)
+
+
+def _solved(
+    kernel: Any, inputs: tuple[np.ndarray, ...], grid: Grid, gamma: float, start: BallControlValue | None,
+    tol: float, rounds: int,
+) -> BallControlValue:
+    """The value the solver ``kernel`` finds from ``start`` (or zeros) for ``inputs``: its
+    arguments before the grid, the sweeps and the :class:`~soccermdp.domain.solver.Solution`."""
+    work = start_arrays(grid, start)
+    done, passes, residual = kernel(*inputs, grid.arrays, sweeps(gamma, tol, rounds), work)
+    return value_of(grid, *work, done, residual, passes)
 
 
 def start_arrays(grid: Grid, start: BallControlValue | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Fresh (v0, v1, policy) for the solver to work on: copies of ``start``'s if it is of
-    ``grid``, else zeros (the policy's zeros are only hints: the solver checks them)."""
+    """Fresh (v0, v1, policy) for the solver to work on (a packed
+    :class:`~soccermdp.domain.solver.Solution`): copies of ``start``'s if it is of ``grid``,
+    else zeros (the policy's zeros are only hints: the solver checks them)."""
     if start is not None and start.grid is grid:
         policy = start.policy
         return (

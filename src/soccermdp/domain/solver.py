@@ -55,6 +55,18 @@ PASSES = 8
 PASS_TOL = 0.1
 
 
+class Solution(NamedTuple):
+    """What a solve works on in place: the two value layers (``v0[i, j] = V(i, j, 0)``,
+    ``v1`` the opponents' layer; the start on entry) and ``policy`` (2, nx, ny), where to
+    look first for each cell's extremum (a warm start's greedy policies; any int64 values
+    will do: they are checked), the greedy policies of the last round on return.  Passed
+    packed (:func:`soccermdp.domain.mdp.start_arrays` builds it)."""
+
+    v0: np.ndarray
+    v1: np.ndarray
+    policy: np.ndarray
+
+
 class Sweeps(NamedTuple):
     """How a solve sweeps: discount ``gamma``, stopping tolerance ``tol``, at most ``max_iter``
     sweeps, ``rounds`` of them with up to ``passes`` policy-evaluation passes after each (fewer
@@ -279,42 +291,28 @@ def _evaluate(
 
 @njit(cache=True)
 def solve(
-    grid: tuple[Any, ...],
-    own: np.ndarray,
-    opp: np.ndarray,
-    sweeps: tuple[Any, ...],
-    v0: np.ndarray,
-    v1: np.ndarray,
-    policy: np.ndarray,
+    own: np.ndarray, opp: np.ndarray, grid: tuple[Any, ...], sweeps: tuple[Any, ...],
+    solution: tuple[Any, ...],
 ) -> tuple[int, int, float]:
-    """Solve in place on (v0, v1) and ``policy`` (2, nx, ny); returns (sweeps, passes, last change).
+    """Solve in place on ``solution`` (a :class:`Solution`); returns (sweeps, passes, last change).
 
-    ``grid``: a :class:`~soccermdp.domain.kernels.GridArrays`; ``own``/``opp``: (n, 2) robot
-    positions, whose races to every cell centre give p_own and p_opp; ``sweeps``: a
-    :class:`Sweeps`.  ``policy``: where to look first for each cell's extremum (a warm
-    start's policies; any int64 values will do: they are checked), and the greedy policies
-    of the last round on return.  ``rounds``/``passes``/``pass_tol``: see the module
-    docstring (``rounds = 0``: plain value iteration).
+    ``own``/``opp``: (n, 2) robot positions, whose races to every cell centre of ``grid`` (a
+    :class:`~soccermdp.domain.kernels.GridArrays`) give p_own and p_opp; ``sweeps``: a
+    :class:`Sweeps` (``rounds = 0``: plain value iteration; see the module docstring).
     """
     g = GridArrays(*grid)
     p, q = control_grid(g.xs, g.ys, own, opp)
-    return solve_control(p, q, g, sweeps, v0, v1, policy)
+    return solve_control(p, q, g, sweeps, solution)
 
 
 @njit(cache=True)
 def solve_control(
-    p: np.ndarray,
-    q: np.ndarray,
-    grid: tuple[Any, ...],
-    sweeps: tuple[Any, ...],
-    v0: np.ndarray,
-    v1: np.ndarray,
-    policy: np.ndarray,
+    p: np.ndarray, q: np.ndarray, grid: tuple[Any, ...], sweeps: tuple[Any, ...], solution: tuple[Any, ...]
 ) -> tuple[int, int, float]:
     """:func:`solve` on a given control grid: ``p``/``q`` (nx, ny) the probabilities that
     the own team / the opponents play the ball next from each cell (MODEL.md's race by
     distance in :func:`solve`; a learned model's in :mod:`soccermdp.domain.learning`)."""
-    return _iterate(p, q, grid, sweeps, v0, v1, policy, None)
+    return _iterate(p, q, grid, sweeps, solution, None)
 
 
 def _rules(g: GridArrays, shots: Any, nx: int, ny: int) -> tuple[np.ndarray, np.ndarray, int, int]:
@@ -384,18 +382,16 @@ def _iterate(
     q: np.ndarray,
     grid: tuple[Any, ...],
     sweeps: tuple[Any, ...],
-    v0: np.ndarray,
-    v1: np.ndarray,
-    policy: np.ndarray,
+    solution: tuple[Any, ...],
     shots: tuple[np.ndarray, np.ndarray] | None,
 ) -> tuple[int, int, float]:
     """The sweeps and evaluation passes of :func:`solve_control` (``shots`` None) and of
     :func:`solve_shots` (``shots`` = (shot0, shot1)); :func:`_rules` and :func:`_cell` are
     where the two differ."""
-    g, sw = GridArrays(*grid), Sweeps(*sweeps)
+    g, sw, sol = GridArrays(*grid), Sweeps(*sweeps), Solution(*solution)
     span_di, span_w = g.span_di, g.span_w
     gamma, tol, rounds, passes, pass_tol = sw.gamma, sw.tol, sw.rounds, sw.passes, sw.pass_tol
-    pol0, pol1 = policy[0], policy[1]
+    v0, v1, pol0, pol1 = sol.v0, sol.v1, sol.policy[0], sol.policy[1]
     nx, ny = p.shape
     e = np.empty((nx, ny))
     hi = np.empty((nx, ny))
@@ -444,13 +440,11 @@ def _iterate(
 
 @njit(cache=True)
 def solve_and_kick(
-    grid: tuple[Any, ...],
     own: np.ndarray,
     opp: np.ndarray,
+    grid: tuple[Any, ...],
     sweeps: tuple[Any, ...],
-    v0: np.ndarray,
-    v1: np.ndarray,
-    policy: np.ndarray,
+    solution: tuple[Any, ...],
     bx: float,
     by: float,
     kicks: tuple[Any, ...],
@@ -464,8 +458,9 @@ def solve_and_kick(
     then the nearest own and opponent distances to the ball.  The numbers are those of the
     separate calls (the same compiled code, in the same order).
     """
-    done, evaluations, change = solve(grid, own, opp, sweeps, v0, v1, policy)
-    tgt, q_us, q_them, kind = kick_values(bx, by, kicks, grid, (v0, v1), own, opp)
+    done, evaluations, change = solve(own, opp, grid, sweeps, solution)
+    sol = Solution(*solution)
+    tgt, q_us, q_them, kind = kick_values(bx, by, kicks, grid, (sol.v0, sol.v1), own, opp)
     dists = KickSet(*kicks).distances
     best, worst = extreme_kicks(q_us, q_them, dists.shape[0], dists)
     d_own = nearest(own, bx, by)
@@ -481,9 +476,7 @@ def solve_shots(
     shot1: np.ndarray,
     grid: tuple[Any, ...],
     sweeps: tuple[Any, ...],
-    v0: np.ndarray,
-    v1: np.ndarray,
-    policy: np.ndarray,
+    solution: tuple[Any, ...],
 ) -> tuple[int, int, float]:
     """:func:`solve_control` where a shot at goal is worth what it is expected to score:
     ``V(a, 0) = max(gamma shot0(a), max over reachable b of gamma E(b))`` and
@@ -493,4 +486,4 @@ def solve_shots(
     evaluation and stopping rule as :func:`solve_control`; a cell whose greedy choice is the
     shot keeps its value in the evaluation passes.
     """
-    return _iterate(p, q, grid, sweeps, v0, v1, policy, (shot0, shot1))
+    return _iterate(p, q, grid, sweeps, solution, (shot0, shot1))
