@@ -1,7 +1,7 @@
 """Compiled numeric kernels of the decision core (numba, cached on disk).
 
-Arrays, scalars and three bundles cross this boundary; the typed objects live
-in the modules that call these.  Arrays of the ball-control value have shape
+Arrays, scalars and the bundles below cross this boundary; the typed objects
+live in the modules that call these.  Arrays of the ball-control value have shape
 ``(nx, ny)``: index ``[i, j]`` is the cell whose centre is ``(xs[i], ys[j])``.
 
 **Bundles.**  What belongs to one concept travels as one argument, read by
@@ -9,7 +9,8 @@ name: :class:`GridArrays` (the cells of the grid and its field, built once
 per :class:`~soccermdp.domain.grid.Grid`), :class:`ValueLayers` (the two
 layers of one solved value), :class:`KickSet` (the kick directions and
 distances, once per parameter set) and :class:`KickTable` (every kick's
-target, Q and outcome).  They are ``typing.NamedTuple`` classes, but a caller
+target, Q and outcome); the solver's are :class:`~soccermdp.domain.solver.Sweeps`
+and :class:`~soccermdp.domain.solver.Solution`.  They are ``typing.NamedTuple`` classes, but a caller
 hands a kernel the plain tuple of their fields (:func:`pack`, in the class's
 field order) and the kernel names it again on entry (``GridArrays(*grid)``,
 free once compiled): numba types a named tuple on every call by its class and
@@ -544,8 +545,10 @@ def position_robot(
 
 
 @njit(cache=True)
-def extreme_kicks(q_us: np.ndarray, q_them: np.ndarray, n_dist: int, dists: np.ndarray) -> tuple[int, int]:
-    """(best, worst): largest q_us and smallest q_them; ties to the longer kick, then the smaller angle."""
+def extreme_kicks(q_us: np.ndarray, q_them: np.ndarray, dists: np.ndarray) -> tuple[int, int]:
+    """(best, worst): largest q_us and smallest q_them; ties to the longer kick (of ``dists``, the
+    kick set's distances), then the smaller angle."""
+    n_dist = dists.shape[0]
     best = 0
     worst = 0
     for k in range(1, q_us.shape[0]):
@@ -589,5 +592,5 @@ def aligned_q(
         for s in range(ns):
             k = kick_index(a, s, ns)
             out[k] = keep * q_us[k] + (1.0 - keep) * theirs
-    best, _ = extreme_kicks(out, q_them, ns, dists)
+    best, _ = extreme_kicks(out, q_them, dists)
     return out, best

@@ -211,5 +211,5 @@ def evaluate_kicks(
         _, pu, pt, _ = values(scatter_set(params))
         q_us = _expected(pu, angles.shape[0], dists.shape[0])
         q_them = _expected(pt, angles.shape[0], dists.shape[0])
-    best, worst = kernels.extreme_kicks(q_us, q_them, dists.shape[0], dists)
+    best, worst = kernels.extreme_kicks(q_us, q_them, dists)
     return kick_evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)

@@ -104,7 +104,7 @@ def support_kicks(kicks: KickEvaluation) -> tuple[int, int] | None:
         return None
     q_us = np.where(inside, kicks.q_us, -np.inf)
     q_them = np.where(inside, kicks.q_them, np.inf)
-    best, worst = kernels.extreme_kicks(q_us, q_them, kicks.distances.shape[0], kicks.distances)
+    best, worst = kernels.extreme_kicks(q_us, q_them, kicks.distances)
     return int(best), int(worst)
 
 

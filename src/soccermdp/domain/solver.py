@@ -462,7 +462,7 @@ def solve_and_kick(
     sol = Solution(*solution)
     tgt, q_us, q_them, kind = kick_values(bx, by, kicks, grid, (sol.v0, sol.v1), own, opp)
     dists = KickSet(*kicks).distances
-    best, worst = extreme_kicks(q_us, q_them, dists.shape[0], dists)
+    best, worst = extreme_kicks(q_us, q_them, dists)
     d_own = nearest(own, bx, by)
     d_opp = nearest(opp, bx, by)
     return done, evaluations, change, tgt, q_us, q_them, kind, best, worst, d_own, d_opp

@@ -225,7 +225,7 @@ def evaluate_kicks(
         kicker_row(pp, pg, pid, z), theirs,
     )
     q_them = -q_t
-    best, worst = kernels.extreme_kicks(q_us, q_them, dists.shape[0], dists)
+    best, worst = kernels.extreme_kicks(q_us, q_them, dists)
     return kick_evaluation(z, angles, dists, targets, q_us, q_them, kind, int(best), int(worst))
 
 
