@@ -37,11 +37,13 @@ and ~15 passes where plain value iteration takes ~20 sweeps
 from __future__ import annotations
 
 import math
+from typing import Any, NamedTuple
 
 import numpy as np
-from numba import njit
+from numba import njit, types
+from numba.extending import overload
 
-from soccermdp.domain.kernels import control_grid, extreme_kicks, kick_values, nearest
+from soccermdp.domain.kernels import GridArrays, KickSet, control_grid, extreme_kicks, kick_values, nearest
 
 # numba's own typing of these kernels is the contract; mypy sees plain functions.
 
@@ -51,6 +53,32 @@ ROUNDS = 12
 PASSES = 8
 #: ... and fewer once a pass changes the values by less than this fraction of the tolerance.
 PASS_TOL = 0.1
+
+
+class Solution(NamedTuple):
+    """What a solve works on in place: the two value layers (``v0[i, j] = V(i, j, 0)``,
+    ``v1`` the opponents' layer; the start on entry) and ``policy`` (2, nx, ny), where to
+    look first for each cell's extremum (a warm start's greedy policies; any int64 values
+    will do: they are checked), the greedy policies of the last round on return.  Passed
+    packed (:func:`soccermdp.domain.mdp.start_arrays` builds it)."""
+
+    v0: np.ndarray
+    v1: np.ndarray
+    policy: np.ndarray
+
+
+class Sweeps(NamedTuple):
+    """How a solve sweeps: discount ``gamma``, stopping tolerance ``tol``, at most ``max_iter``
+    sweeps, ``rounds`` of them with up to ``passes`` policy-evaluation passes after each (fewer
+    once a pass changes the values by less than ``pass_tol`` x ``tol``).  Passed packed
+    (:func:`soccermdp.domain.kernels.pack`; :func:`soccermdp.domain.mdp.sweeps` builds it)."""
+
+    gamma: float
+    tol: float
+    max_iter: int
+    rounds: int
+    passes: int
+    pass_tol: float
 
 
 @njit(cache=True, fastmath={"nnan"})
@@ -263,65 +291,107 @@ def _evaluate(
 
 @njit(cache=True)
 def solve(
-    xs: np.ndarray,
-    ys: np.ndarray,
-    own: np.ndarray,
-    opp: np.ndarray,
-    goal_for: np.ndarray,
-    goal_against: np.ndarray,
-    span_di: np.ndarray,
-    span_w: np.ndarray,
-    imax_hi: int,
-    imin_lo: int,
-    gamma: float,
-    tol: float,
-    max_iter: int,
-    v0: np.ndarray,
-    v1: np.ndarray,
-    policy: np.ndarray,
-    rounds: int,
-    passes: int,
-    pass_tol: float,
+    own: np.ndarray, opp: np.ndarray, grid: tuple[Any, ...], sweeps: tuple[Any, ...],
+    solution: tuple[Any, ...],
 ) -> tuple[int, int, float]:
-    """Solve in place on (v0, v1) and ``policy`` (2, nx, ny); returns (sweeps, passes, last change).
+    """Solve in place on ``solution`` (a :class:`Solution`); returns (sweeps, passes, last change).
 
-    ``xs``/``ys``: the cell centres; ``own``/``opp``: (n, 2) robot positions, whose races
-    to every centre give p_own and p_opp.  ``policy``: where to look first for each cell's
-    extremum (a warm start's policies; any int64 values will do: they are checked), and
-    the greedy policies of the last round on return.  ``rounds``/``passes``/``pass_tol``:
-    see the module docstring (``rounds = 0``: plain value iteration).
+    ``own``/``opp``: (n, 2) robot positions, whose races to every cell centre of ``grid`` (a
+    :class:`~soccermdp.domain.kernels.GridArrays`) give p_own and p_opp; ``sweeps``: a
+    :class:`Sweeps` (``rounds = 0``: plain value iteration; see the module docstring).
     """
-    p, q = control_grid(xs, ys, own, opp)
-    return solve_control(
-        p, q, goal_for, goal_against, span_di, span_w, imax_hi, imin_lo, gamma, tol, max_iter,
-        v0, v1, policy, rounds, passes, pass_tol,
-    )
+    g = GridArrays(*grid)
+    p, q = control_grid(g.xs, g.ys, own, opp)
+    return solve_control(p, q, g, sweeps, solution)
 
 
 @njit(cache=True)
 def solve_control(
-    p: np.ndarray,
-    q: np.ndarray,
-    goal_for: np.ndarray,
-    goal_against: np.ndarray,
-    span_di: np.ndarray,
-    span_w: np.ndarray,
-    imax_hi: int,
-    imin_lo: int,
-    gamma: float,
-    tol: float,
-    max_iter: int,
-    v0: np.ndarray,
-    v1: np.ndarray,
-    policy: np.ndarray,
-    rounds: int,
-    passes: int,
-    pass_tol: float,
+    p: np.ndarray, q: np.ndarray, grid: tuple[Any, ...], sweeps: tuple[Any, ...], solution: tuple[Any, ...]
 ) -> tuple[int, int, float]:
     """:func:`solve` on a given control grid: ``p``/``q`` (nx, ny) the probabilities that
     the own team / the opponents play the ball next from each cell (MODEL.md's race by
     distance in :func:`solve`; a learned model's in :mod:`soccermdp.domain.learning`)."""
-    pol0, pol1 = policy[0], policy[1]
+    return _iterate(p, q, grid, sweeps, solution, None)
+
+
+def _rules(g: GridArrays, shots: Any, nx: int, ny: int) -> tuple[np.ndarray, np.ndarray, int, int]:
+    """(fixed0, fixed1, imax_hi, imin_lo) of a solve: which cells keep their value in the
+    evaluation passes, and the columns whose max / min :func:`_backup` computes.  Compiled
+    by its overload, one version per kind of ``shots``."""
+    raise NotImplementedError  # pragma: no cover - only its compiled overload runs
+
+
+@overload(_rules)
+def _rules_compiled(g: Any, shots: Any, nx: Any, ny: Any) -> Any:
+    if isinstance(shots, types.NoneType):  # MODEL.md: a cell that reaches a goal is fixed at +-gamma
+
+        def goals(g: Any, shots: Any, nx: Any, ny: Any) -> Any:
+            return g.goal_for, g.goal_against, g.imax_hi, g.imin_lo
+
+        return goals
+
+    def shot(g: Any, shots: Any, nx: Any, ny: Any) -> Any:  # nothing fixed in advance (see _cell)
+        return np.zeros((nx, ny), np.bool_), np.zeros((nx, ny), np.bool_), nx, 0
+
+    return shot
+
+
+def _cell(
+    gamma: float, hi: np.ndarray, lo: np.ndarray, fixed0: np.ndarray, fixed1: np.ndarray, shots: Any,
+    i: int, j: int,
+) -> tuple[float, float]:
+    """Cell (i, j)'s new (V0, V1) from the disk extrema ``hi``/``lo`` of this sweep.  Compiled
+    by its overload (inlined), one version per kind of ``shots``."""
+    raise NotImplementedError  # pragma: no cover - only its compiled overload runs
+
+
+@overload(_cell, inline="always")
+def _cell_compiled(
+    gamma: Any, hi: Any, lo: Any, fixed0: Any, fixed1: Any, shots: Any, i: Any, j: Any
+) -> Any:
+    if isinstance(shots, types.NoneType):  # a cell that reaches a goal is worth +-gamma
+
+        def goals(
+            gamma: Any, hi: Any, lo: Any, fixed0: Any, fixed1: Any, shots: Any, i: Any, j: Any
+        ) -> Any:
+            n0 = gamma if fixed0[i, j] else gamma * hi[i, j]
+            n1 = -gamma if fixed1[i, j] else gamma * lo[i, j]
+            return n0, n1
+
+        return goals
+
+    def shot(gamma: Any, hi: Any, lo: Any, fixed0: Any, fixed1: Any, shots: Any, i: Any, j: Any) -> Any:
+        shot0, shot1 = shots  # the better of the shot and the best kick; a cell is fixed while its shot is
+        m0 = gamma * hi[i, j]
+        m1 = gamma * lo[i, j]
+        g0 = gamma * shot0[i, j]
+        g1 = gamma * shot1[i, j]
+        fixed0[i, j] = g0 >= m0
+        fixed1[i, j] = g1 <= m1
+        n0 = g0 if fixed0[i, j] else m0
+        n1 = g1 if fixed1[i, j] else m1
+        return n0, n1
+
+    return shot
+
+
+@njit(cache=True)
+def _iterate(
+    p: np.ndarray,
+    q: np.ndarray,
+    grid: tuple[Any, ...],
+    sweeps: tuple[Any, ...],
+    solution: tuple[Any, ...],
+    shots: tuple[np.ndarray, np.ndarray] | None,
+) -> tuple[int, int, float]:
+    """The sweeps and evaluation passes of :func:`solve_control` (``shots`` None) and of
+    :func:`solve_shots` (``shots`` = (shot0, shot1)); :func:`_rules` and :func:`_cell` are
+    where the two differ."""
+    g, sw, sol = GridArrays(*grid), Sweeps(*sweeps), Solution(*solution)
+    span_di, span_w = g.span_di, g.span_w
+    gamma, tol, rounds, passes, pass_tol = sw.gamma, sw.tol, sw.rounds, sw.passes, sw.pass_tol
+    v0, v1, pol0, pol1 = sol.v0, sol.v1, sol.policy[0], sol.policy[1]
     nx, ny = p.shape
     e = np.empty((nx, ny))
     hi = np.empty((nx, ny))
@@ -330,15 +400,16 @@ def solve_control(
     hl = np.empty((nx, ny))
     fh = np.empty((nx, ny))
     fl = np.empty((nx, ny))
+    fixed0, fixed1, imax_hi, imin_lo = _rules(g, shots, nx, ny)
     half = _half_widths(span_di, span_w)
     n = nx * ny
-    pf, qf, gff, gaf = p.reshape(n), q.reshape(n), goal_for.reshape(n), goal_against.reshape(n)
+    pf, qf, f0f, f1f = p.reshape(n), q.reshape(n), fixed0.reshape(n), fixed1.reshape(n)
     p0f, p1f, v0f, v1f = pol0.reshape(n), pol1.reshape(n), v0.reshape(n), v1.reshape(n)
     change = math.inf
-    sweeps = 0
+    done = 0
     evaluations = 0
-    while sweeps < max_iter:
-        sweeps += 1
+    while done < sw.max_iter:
+        done += 1
         for i in range(nx):
             for j in range(ny):
                 e[i, j] = p[i, j] * v0[i, j] + q[i, j] * v1[i, j]
@@ -346,8 +417,7 @@ def solve_control(
         change = 0.0
         for i in range(nx):
             for j in range(ny):
-                n0 = gamma if goal_for[i, j] else gamma * hi[i, j]
-                n1 = -gamma if goal_against[i, j] else gamma * lo[i, j]
+                n0, n1 = _cell(gamma, hi, lo, fixed0, fixed1, shots, i, j)
                 d0 = abs(n0 - v0[i, j])
                 d1 = abs(n1 - v1[i, j])
                 if d0 > change:
@@ -358,69 +428,44 @@ def solve_control(
                 v1[i, j] = n1
         if change < tol:
             break
-        if sweeps < rounds:  # the greedy policies of this sweep's E, evaluated before the next
-            _repair(e, hi, pol0, goal_for, span_di, span_w, half)
-            _repair(e, lo, pol1, goal_against, span_di, span_w, half)
+        if done < rounds:  # the greedy policies of this sweep's E, evaluated before the next
+            _repair(e, hi, pol0, fixed0, span_di, span_w, half)
+            _repair(e, lo, pol1, fixed1, span_di, span_w, half)
             for _ in range(passes):
                 evaluations += 1
-                if _evaluate(pf, qf, gff, gaf, p0f, p1f, v0f, v1f, gamma) < pass_tol * tol:
+                if _evaluate(pf, qf, f0f, f1f, p0f, p1f, v0f, v1f, gamma) < pass_tol * tol:
                     break
-    return sweeps, evaluations, change
+    return done, evaluations, change
 
 
 @njit(cache=True)
 def solve_and_kick(
-    xs: np.ndarray,
-    ys: np.ndarray,
     own: np.ndarray,
     opp: np.ndarray,
-    goal_for: np.ndarray,
-    goal_against: np.ndarray,
-    span_di: np.ndarray,
-    span_w: np.ndarray,
-    imax_hi: int,
-    imin_lo: int,
-    gamma: float,
-    tol: float,
-    max_iter: int,
-    v0: np.ndarray,
-    v1: np.ndarray,
-    policy: np.ndarray,
-    rounds: int,
-    passes: int,
-    pass_tol: float,
+    grid: tuple[Any, ...],
+    sweeps: tuple[Any, ...],
+    solution: tuple[Any, ...],
     bx: float,
     by: float,
-    dists: np.ndarray,
-    thetas: np.ndarray,
-    half_length: float,
-    half_width: float,
-    half_goal: float,
-    x0: float,
-    y0: float,
-    dx: float,
-    dy: float,
+    kicks: tuple[Any, ...],
 ) -> tuple[int, int, float, np.ndarray, np.ndarray, np.ndarray, np.ndarray, int, int, float, float]:
-    """:func:`solve`, then the kick table from (bx, by) on its value, then both teams'
-    distances to the ball: what every decision needs first, in one call.
+    """:func:`solve`, then the kick table of ``kicks`` (a :class:`~soccermdp.domain.kernels.KickSet`)
+    from (bx, by) on its value, then both teams' distances to the ball: what every decision
+    needs first, in one call.
 
     Returns (sweeps, passes, change) of the solve, then the kick table of
-    :func:`kernels.kick_values` (the grid's first centre ``x0``, ``y0`` and cell size
-    ``dx``, ``dy`` for the interpolation) with its best and worst kick
-    (:func:`kernels.extreme_kicks`), then the nearest own and opponent distances to the ball.  The numbers
-    are those of the separate calls (the same compiled code, in the same order).
+    :func:`kernels.kick_values` with its best and worst kick (:func:`kernels.extreme_kicks`),
+    then the nearest own and opponent distances to the ball.  The numbers are those of the
+    separate calls (the same compiled code, in the same order).
     """
-    sweeps, evaluations, change = solve(
-        xs, ys, own, opp, goal_for, goal_against, span_di, span_w, imax_hi, imin_lo, gamma, tol,
-        max_iter, v0, v1, policy, rounds, passes, pass_tol,
-    )
-    tgt, q_us, q_them, kind = kick_values(
-        bx, by, dists, thetas, half_length, half_width, half_goal, v0, v1, x0, y0, dx, dy, own, opp
-    )
-    best, worst = extreme_kicks(q_us, q_them, dists.shape[0], dists)
+    done, evaluations, change = solve(own, opp, grid, sweeps, solution)
+    sol = Solution(*solution)
+    tgt, q_us, q_them, kind = kick_values(bx, by, kicks, grid, (sol.v0, sol.v1), own, opp)
+    dists = KickSet(*kicks).distances
+    best, worst = extreme_kicks(q_us, q_them, dists)
     d_own = nearest(own, bx, by)
     d_opp = nearest(opp, bx, by)
-    return sweeps, evaluations, change, tgt, q_us, q_them, kind, best, worst, d_own, d_opp
+    return done, evaluations, change, tgt, q_us, q_them, kind, best, worst, d_own, d_opp
 
 
 @njit(cache=True)
@@ -429,17 +474,9 @@ def solve_shots(
     q: np.ndarray,
     shot0: np.ndarray,
     shot1: np.ndarray,
-    span_di: np.ndarray,
-    span_w: np.ndarray,
-    gamma: float,
-    tol: float,
-    max_iter: int,
-    v0: np.ndarray,
-    v1: np.ndarray,
-    policy: np.ndarray,
-    rounds: int,
-    passes: int,
-    pass_tol: float,
+    grid: tuple[Any, ...],
+    sweeps: tuple[Any, ...],
+    solution: tuple[Any, ...],
 ) -> tuple[int, int, float]:
     """:func:`solve_control` where a shot at goal is worth what it is expected to score:
     ``V(a, 0) = max(gamma shot0(a), max over reachable b of gamma E(b))`` and
@@ -449,56 +486,4 @@ def solve_shots(
     evaluation and stopping rule as :func:`solve_control`; a cell whose greedy choice is the
     shot keeps its value in the evaluation passes.
     """
-    pol0, pol1 = policy[0], policy[1]
-    nx, ny = p.shape
-    e = np.empty((nx, ny))
-    hi = np.empty((nx, ny))
-    lo = np.empty((nx, ny))
-    hh = np.empty((nx, ny))
-    hl = np.empty((nx, ny))
-    fh = np.empty((nx, ny))
-    fl = np.empty((nx, ny))
-    shoot0 = np.zeros((nx, ny), np.bool_)
-    shoot1 = np.zeros((nx, ny), np.bool_)
-    half = _half_widths(span_di, span_w)
-    n = nx * ny
-    pf, qf, s0f, s1f = p.reshape(n), q.reshape(n), shoot0.reshape(n), shoot1.reshape(n)
-    p0f, p1f, v0f, v1f = pol0.reshape(n), pol1.reshape(n), v0.reshape(n), v1.reshape(n)
-    change = math.inf
-    sweeps = 0
-    evaluations = 0
-    while sweeps < max_iter:
-        sweeps += 1
-        for i in range(nx):
-            for j in range(ny):
-                e[i, j] = p[i, j] * v0[i, j] + q[i, j] * v1[i, j]
-        _backup(e, span_di, span_w, nx, 0, hi, lo, hh, hl, fh, fl)
-        change = 0.0
-        for i in range(nx):
-            for j in range(ny):
-                m0 = gamma * hi[i, j]
-                m1 = gamma * lo[i, j]
-                g0 = gamma * shot0[i, j]
-                g1 = gamma * shot1[i, j]
-                shoot0[i, j] = g0 >= m0
-                shoot1[i, j] = g1 <= m1
-                n0 = g0 if shoot0[i, j] else m0
-                n1 = g1 if shoot1[i, j] else m1
-                d0 = abs(n0 - v0[i, j])
-                d1 = abs(n1 - v1[i, j])
-                if d0 > change:
-                    change = d0
-                if d1 > change:
-                    change = d1
-                v0[i, j] = n0
-                v1[i, j] = n1
-        if change < tol:
-            break
-        if sweeps < rounds:
-            _repair(e, hi, pol0, shoot0, span_di, span_w, half)
-            _repair(e, lo, pol1, shoot1, span_di, span_w, half)
-            for _ in range(passes):
-                evaluations += 1
-                if _evaluate(pf, qf, s0f, s1f, p0f, p1f, v0f, v1f, gamma) < pass_tol * tol:
-                    break
-    return sweeps, evaluations, change
+    return _iterate(p, q, grid, sweeps, solution, (shot0, shot1))
