@@ -357,16 +357,21 @@ def block_point(
     length2 = ux * ux + uy * uy
     if length2 == 0.0:
         return None
+    # The fraction of the way to where it leaves the field: the first side it crosses, in x or
+    # in y (what exit_point finds, as a fraction computed per axis, the kernel's arithmetic: a
+    # robot's foot at the very end must fall on the same side of it in both, with no slack).
     end = 1.0
-    if not in_field(f, tx, ty):
-        ex, ey = exit_point(f, z, t)
-        end = math.hypot(ex - zx, ey - zy) / math.sqrt(length2)
+    for p0, u, h in ((zx, ux, f.hx), (zy, uy, f.hy)):
+        if p0 + u > h:
+            end = min(end, (h - p0) / u)
+        elif p0 + u < -h:
+            end = min(end, (-h - p0) / u)
     if reach > 0.0:
         end = min(end, reach / math.sqrt(length2))
     best: tuple[float, XY] | None = None
     for bx, by in blockers:
         s = ((bx - zx) * ux + (by - zy) * uy) / length2
-        if 0.0 < s <= end + 1e-12:
+        if 0.0 < s <= end:
             rx, ry = bx - zx, by - zy
             r = radius
             if speed > 0.0:

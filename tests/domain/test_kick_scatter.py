@@ -130,8 +130,22 @@ ON_THE_PATH = strat.Case(
 EXACTLY_ON_THE_PATH = replace(ON_THE_PATH, ball=(-1.0, 1.0), own=(strat.RobotCase(0, 1.0, 1.0),))
 
 
+#: Regression (session 7): a block reach of 4.9e-107 m, the opponent beside the ball, across the
+#: kick at angle pi: its foot lies 7.6e-18 of the way down the path (sin(pi) is not 0), beyond
+#: the reach; the reference let it block within a slack of 1e-12 of the way, the kernel did
+#: not.  Rule: 0 < t <= end exactly, end computed as the kernel does.
+BESIDE_THE_BALL = strat.Case(
+    strat.FieldCase(5.0, 4.0, 2.0),
+    strat.ParamsCase(1.0, 0.9, (2.0,), 4),
+    (0.0, 0.0),
+    (strat.RobotCase(0, 0.0, 0.0, penalised=True),),
+    (strat.RobotCase(0, 0.0, 0.25),),
+)
+
+
 @settings(max_examples=40, deadline=None)
 @given(strat.situations(), st.floats(0.01, 0.6), st.floats(0.0, 4.0))
+@example(BESIDE_THE_BALL, 0.5, 4.88e-107)
 def test_short_range_blocks_equal_the_reference(c: strat.Case, radius: float, reach: float) -> None:
     s = strat.to_situation(c)
     s = replace(s, params=replace(s.params, block_radius=radius, block_reach=reach))
