@@ -143,17 +143,6 @@ def value_at(layer: np.ndarray, grid: tuple[Any, ...], x: float, y: float) -> fl
     return interp(layer, g.x0, g.y0, g.dx, g.dy, x, y)
 
 
-@njit(cache=True)
-def interp_points(
-    v: np.ndarray, x0: float, y0: float, dx: float, dy: float, pts: np.ndarray
-) -> np.ndarray:
-    """:func:`interp` at every row of ``pts`` (n, 2)."""
-    out = np.empty(pts.shape[0])
-    for k in range(pts.shape[0]):
-        out[k] = interp(v, x0, y0, dx, dy, pts[k, 0], pts[k, 1])
-    return out
-
-
 @njit(cache=True, inline="always")
 def nearest(xy: np.ndarray, x: float, y: float) -> float:
     """Distance from (x, y) to the nearest row of ``xy`` (inf when empty)."""
