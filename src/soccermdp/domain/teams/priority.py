@@ -180,8 +180,8 @@ def formation_target(field: FieldSpec, ball: Point, slot: int) -> Point:
     the same jobs mirrored across the field.  From slot 4 on (7 a side and
     more: five positioning robots and up) the further slots link the two jobs:
     half way between them, a quarter field width further out per pair of
-    slots, alternating flanks, so that no two slots share a spot (before 0.5,
-    slot 4 repeated slot 0 and two robots stood on one spot at 7 v 7).
+    slots, alternating flanks: repeating the two jobs again would put two
+    robots on one spot.
     """
     hx, hy = field.half_length, field.half_width
     side = -1.0 if ball.y >= 0.0 else 1.0
