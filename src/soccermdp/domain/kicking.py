@@ -14,7 +14,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from soccermdp.domain import kernels
+from soccermdp.domain import kick_kernels
 from soccermdp.domain.config import DecisionParams, FieldSpec
 from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point
@@ -125,7 +125,7 @@ def aligned(
         return ev
     phi = math.atan2(z.y - kicker.y, z.x - kicker.x)
     theirs = value.at(z.x, z.y, 1)
-    q_us, best = kernels.aligned_q(
+    q_us, best = kick_kernels.aligned_q(
         ev.q_us, ev.q_them, (ev.angles, ev.distances), phi, t_opp, align_time, theirs
     )
     q_us.setflags(write=False)
@@ -200,10 +200,10 @@ def evaluate_kicks(
     tb = opp_xy if opp_blockers is None else opp_blockers
 
     def values(kicks: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        t, qu, qt, o = kernels.kick_values(z.x, z.y, kicks, grid, layers, own_xy, opp_xy)
+        t, qu, qt, o = kick_kernels.kick_values(z.x, z.y, kicks, grid, layers, own_xy, opp_xy)
         if params.blocking:  # our kick stopped by an opponent: they play it (layer 1)
-            kernels.block_kicks(z.x, z.y, t, qu, tb, block, grid, value.opp, reach, speed, decel)
-            kernels.block_kicks(z.x, z.y, t, qt, ob, block, grid, value.own, reach, speed, decel)
+            kick_kernels.block_kicks(z.x, z.y, t, qu, tb, block, grid, value.opp, reach, speed, decel)
+            kick_kernels.block_kicks(z.x, z.y, t, qt, ob, block, grid, value.own, reach, speed, decel)
         return t, qu, qt, o
 
     targets, q_us, q_them, outcomes = values((angles, dists))
@@ -211,5 +211,5 @@ def evaluate_kicks(
         _, pu, pt, _ = values(scatter_set(params))
         q_us = _expected(pu, angles.shape[0], dists.shape[0])
         q_them = _expected(pt, angles.shape[0], dists.shape[0])
-    best, worst = kernels.extreme_kicks(q_us, q_them, dists)
+    best, worst = kick_kernels.extreme_kicks(q_us, q_them, dists)
     return kick_evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)

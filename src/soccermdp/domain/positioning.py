@@ -16,7 +16,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from soccermdp.domain import kernels
+from soccermdp.domain import kick_kernels, position_kernels
 from soccermdp.domain.config import FieldSpec
 from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point
@@ -67,7 +67,7 @@ def candidates(field: FieldSpec, robot: Point, rho: float, x_max: Point, x_min: 
     """Candidate positions: the robot's own place first, then a polar lattice of
     the reach disk and the segment between the two targets' nearest reachable
     points, all inside the field and within ``rho``."""
-    out: np.ndarray = kernels.position_candidates(
+    out: np.ndarray = position_kernels.position_candidates(
         robot.x, robot.y, rho, field.half_length, field.half_width,
         _LATTICE, SEGMENT_SAMPLES, x_max.x, x_max.y, x_min.x, x_min.y,
     )
@@ -104,7 +104,7 @@ def support_kicks(kicks: KickEvaluation) -> tuple[int, int] | None:
         return None
     q_us = np.where(inside, kicks.q_us, -np.inf)
     q_them = np.where(inside, kicks.q_them, np.inf)
-    best, worst = kernels.extreme_kicks(q_us, q_them, kicks.distances)
+    best, worst = kick_kernels.extreme_kicks(q_us, q_them, kicks.distances)
     return int(best), int(worst)
 
 
@@ -129,7 +129,7 @@ def position_in_team(
         instead = support_kicks(kicks)
         if instead is not None:
             best, worst = instead
-    x, y, q, n = kernels.position_robot(
+    x, y, q, n = position_kernels.position_robot(
         own_xy, me, opp_xy, rho, _LATTICE, SEGMENT_SAMPLES, value.grid.arrays, value.layers,
         kicks.table, best, worst, p_now, TIE,
     )

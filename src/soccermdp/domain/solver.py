@@ -43,7 +43,8 @@ import numpy as np
 from numba import njit, types
 from numba.extending import overload
 
-from soccermdp.domain.kernels import GridArrays, KickSet, control_grid, extreme_kicks, kick_values, nearest
+from soccermdp.domain.kernels import GridArrays, KickSet, control_grid, nearest
+from soccermdp.domain.kick_kernels import extreme_kicks, kick_values
 
 # numba's own typing of these kernels is the contract; mypy sees plain functions.
 
@@ -454,9 +455,10 @@ def solve_and_kick(
     needs first, in one call.
 
     Returns (sweeps, passes, change) of the solve, then the kick table of
-    :func:`kernels.kick_values` with its best and worst kick (:func:`kernels.extreme_kicks`),
-    then the nearest own and opponent distances to the ball.  The numbers are those of the
-    separate calls (the same compiled code, in the same order).
+    :func:`~soccermdp.domain.kick_kernels.kick_values` with its best and worst kick
+    (:func:`~soccermdp.domain.kick_kernels.extreme_kicks`), then the nearest own and opponent
+    distances to the ball.  The numbers are those of the separate calls (the same compiled
+    code, in the same order).
     """
     done, evaluations, change = solve(own, opp, grid, sweeps, solution)
     sol = Solution(*solution)

@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from soccermdp.domain.config import DecisionParams, FieldSpec
 from soccermdp.domain.grid import grid_for
-from soccermdp.domain.kernels import kick_values
+from soccermdp.domain.kick_kernels import kick_values
 from soccermdp.domain.learning import features as ft
 from soccermdp.domain.learning.samples import KickSamples, PossessionSamples
 from soccermdp.domain.sim.rolling import roll_distance
@@ -98,7 +98,7 @@ def f_opp_time(opp: np.ndarray) -> float:
     st.sampled_from([0.75, 1.5, 2.25, 3.0]),
 )
 def test_kick_geometry_decides_as_the_decision_core(bx: float, by: float, angle: float, dist: float) -> None:
-    """Goal, own goal, out and in-field as kernels.kick_values (the paper's kick table) decides
+    """Goal, own goal, out and in-field as kick_kernels.kick_values (the paper's kick table) decides
     them, for a ball on the field (the decision clamps it there)."""
     grid = grid_for(FIELD, DecisionParams(cell=0.5))
     v = np.zeros(grid.shape)

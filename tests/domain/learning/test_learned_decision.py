@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from hypothesis import example, given, settings
 
-from soccermdp.domain import kernels
+from soccermdp.domain import kick_kernels
 from soccermdp.domain.decision import DecisionMaker, decide
 from soccermdp.domain.frame import Point
 from soccermdp.domain.grid import grid_for
@@ -216,7 +216,7 @@ def test_each_kicks_q_is_the_expected_value_of_its_outcomes(c: strat.Case) -> No
                 + pr[KickOutcome.LOST] * v.at(ex, ey, 0)
             )
             assert ev.q_them[k] == pytest.approx(want, abs=1e-9)
-    best, worst = kernels.extreme_kicks(ev.q_us, ev.q_them, ev.distances)
+    best, worst = kick_kernels.extreme_kicks(ev.q_us, ev.q_them, ev.distances)
     if s.params.align_time == 0.0:
         assert (ev.best, ev.worst) == (best, worst)
 

@@ -28,7 +28,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from soccermdp.domain import kernels, mdp
+from soccermdp.domain import kernels, kick_kernels, mdp, position_kernels
 from soccermdp.domain.config import FieldSpec
 from soccermdp.domain.decision import Decision
 from soccermdp.domain.frame import Point
@@ -188,7 +188,7 @@ def kick_table(
     value: BallControlValue,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(targets, outcome probabilities (n, 4), Q of each kick for the kicking team's side,
-    the ideal outcome codes as ``kernels.kick_values`` gives them) of the kick set from ``z``,
+    the ideal outcome codes as ``kick_kernels.kick_values`` gives them) of the kick set from ``z``,
     for the team whose robots are ``own`` (its frame) with kicker row ``kicker``; ``value`` in
     that team's frame (layer 0 = this team plays next).  One compiled pass
     (:func:`~soccermdp.domain.learning.features.kick_table_kernel`)."""
@@ -225,7 +225,7 @@ def evaluate_kicks(
         kicker_row(pp, pg, pid, z), theirs,
     )
     q_them = -q_t
-    best, worst = kernels.extreme_kicks(q_us, q_them, dists)
+    best, worst = kick_kernels.extreme_kicks(q_us, q_them, dists)
     return kick_evaluation(z, angles, dists, targets, q_us, q_them, kind, int(best), int(worst))
 
 
@@ -255,7 +255,7 @@ def position(
     cx, cy = float(own[me, 0]), float(own[me, 1])
     t = kicks.targets
     xmax, xmin = t[kicks.best], t[kicks.worst]
-    cand = kernels.position_candidates(
+    cand = position_kernels.position_candidates(
         cx, cy, rho, field.half_length, field.half_width, _LATTICE, SEGMENT_SAMPLES,
         float(xmax[0]), float(xmax[1]), float(xmin[0]), float(xmin[1]),
     )

@@ -335,7 +335,7 @@ def possession_features(
 
 @dataclass(frozen=True, eq=False)
 class KickGeometry:
-    """The ideal paths of ``n`` kicks (MODEL.md's rules, as ``kernels.kick_values`` applies them).
+    """The ideal paths of ``n`` kicks (MODEL.md's rules, as ``kick_kernels.kick_values`` applies them).
 
     ``end``: where the path ends on the field: the target, the goal-line crossing of a
     goal or own goal, or the exit point of a kick that goes out.
@@ -346,7 +346,7 @@ class KickGeometry:
     goal: np.ndarray  # (n,) bool
     own_goal: np.ndarray  # (n,) bool
     out: np.ndarray  # (n,) bool
-    kind: np.ndarray  # (n,) int64: the Outcome codes (as kernels.kick_values gives them)
+    kind: np.ndarray  # (n,) int64: the Outcome codes (as kick_kernels.kick_values gives them)
 
 
 @njit(cache=True, inline="always")

@@ -14,7 +14,7 @@ ideal target z + k (cos theta, sin theta):
   the strike (the kicker included).
 
 Computed with the decision core's own compiled kernels (:func:`kernels.nearest`,
-:func:`kernels.split`, :func:`kernels.kick_values`), so this is the model the decisions use,
+:func:`kernels.split`, :func:`kick_kernels.kick_values`), so this is the model the decisions use,
 not a re-implementation of it.  The probabilities are exactly 0 and 1 where the model is
 certain; scores that need them inside (0, 1) clip them (``calibration.EPS``).
 """
@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from soccermdp.domain import kernels
+from soccermdp.domain import kernels, kick_kernels
 from soccermdp.domain.learning.samples import KickOutcome, KickSamples, LogGeometry, PossessionSamples
 
 _DUMMY_V = np.zeros((2, 2))  # kick_values' value grids: only its targets and outcome codes are used
@@ -74,7 +74,7 @@ def _kick_probs(  # pragma: no cover - compiled
     for i in range(n):
         d[0] = distance[i]
         a[0] = angle[i]
-        tgt, _, _, kind = kernels.kick_values(
+        tgt, _, _, kind = kick_kernels.kick_values(
             ball[i, 0], ball[i, 1], (a, d), _field(hl[i], hw[i], hg[i]), (v, v), own[i], opp[i]
         )
         k = kind[0]
