@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from soccermdp.domain import kernels, mdp, solver
-from soccermdp.domain.config import VALUE_TOLERANCE
+from soccermdp.domain.config import VALUE_TOLERANCE, DecisionParams, FieldSpec
 from soccermdp.domain.fastnew import maker
 from soccermdp.domain.grid import Grid, grid_for
 from soccermdp.domain.kicking import (
@@ -70,10 +70,11 @@ def decide(
 
         return decide_learned(situation, model, start, positioning_for, ball_velocity)
     f, params = situation.field, situation.params
-    grid = grid_for(f, params)
+    c = _constants(f, params)
+    grid = c[0]
     own_xy, opp_xy = situation.own_xy, situation.opp_xy
     if not params.blocking and not params.scatter:  # the paper's kicks: one compiled call
-        value, kicks, d_own, d_opp = _solve_and_kick(situation, grid, start)
+        value, kicks, d_own, d_opp = _solve_and_kick(situation, grid, start, c)
     else:
         value = mdp.solve(grid, own_xy, opp_xy, params.gamma, start)
         own_b = opp_b = None
@@ -111,22 +112,49 @@ def goalie_xy(team: tuple[RobotState, ...]) -> np.ndarray:
     return np.array(rows, dtype=np.float64).reshape(len(rows), 2)
 
 
+#: A decision's constants: the grid, the kick set and the solver's sweep bound.
+_Constants = tuple[Grid, np.ndarray, np.ndarray, int]
+#: id(params) -> (params, field, constants), for the identity check before use.
+_CONSTANTS: dict[int, tuple[DecisionParams, FieldSpec, _Constants]] = {}
+
+
+def _constants(f: FieldSpec, params: DecisionParams) -> _Constants:
+    """``grid_for``, ``kick_set`` and ``max_sweeps`` of (``f``, ``params``), looked up by identity.
+
+    Those three caches hash the field and the parameters (frozen dataclasses of a dozen and
+    two dozen fields, hashed afresh on every call) once per decision; a team's brains decide
+    with the same two objects think after think.  Kept because it earns its keep: see the
+    measurement in CHANGELOG ("Unreleased").
+    """
+    hit = _CONSTANTS.get(id(params))
+    if hit is not None and hit[0] is params and hit[1] is f:
+        return hit[2]
+    angles, dists = kick_set(params)
+    c = (grid_for(f, params), angles, dists, mdp.max_sweeps(params.gamma, VALUE_TOLERANCE))
+    if len(_CONSTANTS) >= 256:  # brains come and go (tournaments): keep it small
+        _CONSTANTS.clear()
+    _CONSTANTS[id(params)] = (params, f, c)  # holding params keeps its id from being reused
+    return c
+
+
 def _solve_and_kick(
-    situation: Situation, grid: Grid, start: BallControlValue | None
+    situation: Situation, grid: Grid, start: BallControlValue | None, c: _Constants | None = None
 ) -> tuple[BallControlValue, KickEvaluation, float, float]:
     """``mdp.solve``, ``evaluate_kicks`` and both teams' distances to the ball, in one
     compiled call (:func:`soccermdp.domain.solver.solve_and_kick`): the same numbers as
     the three separate steps, with less call overhead (tests/domain/test_decision.py)."""
     f, params = situation.field, situation.params
     z = clamp_ball(f, situation.ball)
-    angles, dists = kick_set(params)
+    if c is None:
+        c = _constants(f, params)
+    _, angles, dists, sweeps_max = c
     gamma, tol = params.gamma, VALUE_TOLERANCE
     v0, v1, policy = mdp.start_arrays(grid, start)
     sweeps, passes, residual, targets, q_us, q_them, outcomes, best, worst, d_own, d_opp = (
         solver.solve_and_kick(
             grid.xs, grid.ys, situation.own_xy, situation.opp_xy, grid.goal_for, grid.goal_against,
             grid.span_di, grid.span_w, grid.imax_hi, grid.imin_lo, gamma, tol,
-            mdp.max_sweeps(gamma, tol), v0, v1, policy, solver.ROUNDS, solver.PASSES, solver.PASS_TOL,
+            sweeps_max, v0, v1, policy, solver.ROUNDS, solver.PASSES, solver.PASS_TOL,
             z.x, z.y, dists, angles, 0.5 * f.length, 0.5 * f.width, 0.5 * f.goal_width,
             grid.x0, grid.y0, grid.dx, grid.dy,
         )

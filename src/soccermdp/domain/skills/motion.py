@@ -9,8 +9,12 @@ from __future__ import annotations
 
 import math
 
+from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Pose, wrap_angle
 from soccermdp.domain.sim.types import BodySpec, RobotCommand
+
+#: RobotCommand(vx, vy, omega, kick), built faster (fastnew): every walking skill's command
+_command = maker(RobotCommand)
 
 
 def to_body(pose: Pose, wx: float, wy: float) -> tuple[float, float]:
@@ -42,7 +46,7 @@ def limited(body: BodySpec, vx: float, vy: float, omega: float) -> RobotCommand:
     if k > 1.0:
         vx, vy = vx / k, vy / k
     omega = min(max(omega, -body.max_turn), body.max_turn)
-    return RobotCommand(vx, vy, omega)
+    return _command(vx, vy, omega, None)
 
 
 def heading_error(pose: Pose, heading: float) -> float:

@@ -15,6 +15,7 @@ from abc import ABC, abstractmethod
 import numpy as np
 
 from soccermdp.domain.config import Preset
+from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point
 from soccermdp.domain.sim.types import (
     GOALIE_NUMBER,
@@ -29,6 +30,8 @@ from soccermdp.domain.sim.types import (
 from soccermdp.domain.skills.formation import kickoff_pose, set_play
 
 CENTRE_SPOT = Point(0.0, 0.0)
+#: Annotation(...) with every field given, built faster (fastnew): one a think outside PLAYING
+_annotation = maker(Annotation)
 
 
 def is_goalie(robot: SeenRobot) -> bool:
@@ -67,7 +70,7 @@ class TeamBrain(ABC):
             ours = perception.our_kickoff and not waiting
             target = kickoff_pose(perception.me.number, self.field, ours).point
             mode = "wait" if waiting else perception.phase.value
-            return cmd, Annotation(role, positioning_target=target, mode=mode)
+            return cmd, _annotation(role, (), None, None, target, mode, None)
         return self.play(perception, self.last_ball)
 
     @abstractmethod

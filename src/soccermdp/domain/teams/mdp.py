@@ -74,6 +74,9 @@ def _clamp(preset: Preset, x: float, y: float) -> tuple[float, float]:
 _NOBODY = (RobotState(-1, Pose(0.0, 0.0), penalised=True),)
 _robot_state = maker(RobotState)
 _value_grid = maker(ValueGrid)
+#: Annotation(role, kicks, chosen_kick, opponent_kick, positioning_target, mode, value), every
+#: field given (see fastnew; one a think)
+_annotation = maker(Annotation)
 
 
 def value_grid(d: Decision) -> ValueGrid:
@@ -165,7 +168,7 @@ class DecisionCoreKick:
         kick = d.kicks.kick(brain._chosen(d))
         cmd = approach_and_kick(perception, brain.body, d.kicks.ball, kick.angle, kick.distance)
         chosen = KickCandidate(kick.target, kick.q)
-        return cmd, Annotation("K", _candidates(d), chosen, opp_kick, mode="kick", value=value_grid(d))
+        return cmd, _annotation("K", _candidates(d), chosen, opp_kick, None, "kick", value_grid(d))
 
 
 @dataclass(frozen=True, slots=True)
@@ -192,7 +195,7 @@ class Eq19Positioning:
             return None
         b, t = d.kicks.ball, choice.target
         cmd = go_to(perception, brain.body, Pose(t.x, t.y, math.atan2(b.y - t.y, b.x - t.x)))
-        return cmd, Annotation("P", (), best, opp_kick, t, choice.mode, value=value_grid(d))
+        return cmd, _annotation("P", (), best, opp_kick, t, choice.mode, value_grid(d))
 
 
 @dataclass(frozen=True, slots=True)
@@ -207,7 +210,7 @@ class FormationPositioning:
         others = sorted(r.id for r in d.situation.own if d.roles.by_id.get(r.id) is Role.POSITIONING)
         t = formation_target(brain.field, b, others.index(me) if me in others else 0)
         cmd = go_to(perception, brain.body, Pose(t.x, t.y, math.atan2(b.y - t.y, b.x - t.x)))
-        return cmd, Annotation("P", (), best, opp_kick, t, "formation", value=value_grid(d))
+        return cmd, _annotation("P", (), best, opp_kick, t, "formation", value_grid(d))
 
 
 @dataclass(frozen=True, slots=True)
@@ -298,7 +301,7 @@ class MdpBrain(TeamBrain):
                 perception, self.body, self.field, on_field, None, self.max_kick,
                 guard=guard.pose(self.field, on_field),
             )
-            return act.command, Annotation("G", positioning_target=act.target, mode="guard")
+            return act.command, _annotation("G", (), None, None, act.target, "guard", None)
         me = perception.me.number
         situation = situation_of(perception, self.preset, ball)
         if self.maker.model is None:
@@ -324,7 +327,7 @@ class MdpBrain(TeamBrain):
             perception, self.body, self.field, b, clear, self.max_kick, guard=guard.pose(self.field, b)
         )
         if act.clearing:
-            return act.command, Annotation(
+            return act.command, _annotation(
                 "G",
                 _candidates(d),
                 best,
@@ -333,7 +336,7 @@ class MdpBrain(TeamBrain):
                 "clear",
                 value_grid(d),
             )
-        return act.command, Annotation("G", (), best, opp_kick, act.target, "guard", value_grid(d))
+        return act.command, _annotation("G", (), best, opp_kick, act.target, "guard", value_grid(d))
 
     def _guarding(self, perception: Perception, ball: Point) -> bool:
         """A goalie that will not clear acts on nothing the decision core says: it skips it.
