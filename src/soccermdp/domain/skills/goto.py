@@ -76,26 +76,32 @@ def go_to(
         ux, uy = dx / dist, dy / dist
     else:
         wx = wy = ux = uy = 0.0
-    for cx, cy, r, reach in _discs(perception, body, obstacles, params.influence):
-        ox, oy = me.x - cx, me.y - cy
-        d = math.hypot(ox, oy)
-        gap = d - body.radius - r
+    # The robots, then the obstacles, in _discs' order; the far ones are skipped inline (most
+    # of them: one hypot each), the push is _push's. Kept because it earns its keep: see
+    # CHANGELOG ("Unreleased"): the tuples _discs builds and the loop over them were a tenth
+    # of a think of the mdp team.
+    mx, my = me.x, me.y
+    radius, influence, hypot = body.radius, params.influence, math.hypot
+    for group in (perception.teammates, perception.opponents):
+        for rob in group:
+            if rob.penalised:
+                continue
+            q = rob.pose
+            ox, oy = mx - q.x, my - q.y
+            d = hypot(ox, oy)
+            gap = d - radius - radius
+            if gap >= influence or d == 0.0:
+                continue
+            wx, wy = _push(wx, wy, ox, oy, d, gap, influence, ux, uy, dist, radius, vmax, params)
+    for o in obstacles:
+        reach = influence if o.influence is None else o.influence
+        c = o.centre
+        ox, oy = mx - c.x, my - c.y
+        d = hypot(ox, oy)
+        gap = d - radius - o.radius
         if gap >= reach or d == 0.0:
             continue
-        ox, oy = ox / d, oy / d
-        ahead = -(ox * ux + oy * uy)  # > 0 when the obstacle lies in our way
-        if gap > 0.02 and (ahead <= -0.2 or dist < d - r):
-            continue  # behind us, or beyond the target: no reason to swerve
-        s = ((reach - max(gap, 0.0)) / reach) ** 2 * vmax
-        wx += params.repulsion * s * ox
-        wy += params.repulsion * s * oy
-        # slide past on the side the target lies on (left of the obstacle by default)
-        tx, ty = -oy, ox
-        if tx * ux + ty * uy < 0.0:
-            tx, ty = -tx, -ty
-        k = params.deflection * s * max(ahead, 0.0)
-        wx += k * tx
-        wy += k * ty
+        wx, wy = _push(wx, wy, ox, oy, d, gap, reach, ux, uy, dist, o.radius, vmax, params)
     n = math.hypot(wx, wy)
     if n > vmax:
         wx, wy = wx / n * vmax, wy / n * vmax
@@ -107,18 +113,22 @@ def go_to(
     return limited(body, bx, by, omega)
 
 
-def _discs(
-    perception: Perception, body: BodySpec, obstacles: tuple[Obstacle, ...], influence: float
-) -> list[tuple[float, float, float, float]]:
-    """Every disc to avoid (x, y, radius, influence): the other robots, then ``obstacles``."""
-    out = [
-        (r.pose.x, r.pose.y, body.radius, influence)
-        for group in (perception.teammates, perception.opponents)
-        for r in group
-        if not r.penalised
-    ]
-    out.extend(
-        (o.centre.x, o.centre.y, o.radius, influence if o.influence is None else o.influence)
-        for o in obstacles
-    )
-    return out
+def _push(
+    wx: float, wy: float, ox: float, oy: float, d: float, gap: float, reach: float, ux: float,
+    uy: float, dist: float, r: float, vmax: float, params: GoToParams,
+) -> tuple[float, float]:
+    """The wanted velocity (wx, wy) with the push of a disc of radius ``r`` at offset (ox, oy)
+    (``d`` its length, ``gap`` to our body, pushing below ``reach``) added."""
+    ox, oy = ox / d, oy / d
+    ahead = -(ox * ux + oy * uy)  # > 0 when the obstacle lies in our way
+    if gap > 0.02 and (ahead <= -0.2 or dist < d - r):
+        return wx, wy  # behind us, or beyond the target: no reason to swerve
+    s = ((reach - max(gap, 0.0)) / reach) ** 2 * vmax
+    wx += params.repulsion * s * ox
+    wy += params.repulsion * s * oy
+    # slide past on the side the target lies on (left of the obstacle by default)
+    tx, ty = -oy, ox
+    if tx * ux + ty * uy < 0.0:
+        tx, ty = -tx, -ty
+    k = params.deflection * s * max(ahead, 0.0)
+    return wx + k * tx, wy + k * ty
