@@ -94,14 +94,14 @@ def decide(
         kicker = roles.kicker
         d_kick = kicker.pose.point.distance_to(ball)
         kicker_speed = situation.speed_of(kicker)
-        row = {r.id: k for k, r in enumerate(r for r in situation.own if not r.penalised)}
+        on_field = [r.id for r in situation.own if not r.penalised]  # own_xy's rows
         weight = float(p_now) if params.opponent_term else 1.0
         for r in roles.positioning:
             if positioning_for is not None and r.id != positioning_for:
                 continue
             rho = reach(d_kick, d_opp, situation.speed_of(r), kicker_speed, params.min_reach)
             positioning[r.id] = position_in_team(
-                f, value, kicks, own_xy, row[r.id], rho, weight, opp_xy, params.support_when_flat
+                f, value, kicks, own_xy, on_field.index(r.id), rho, weight, opp_xy, params.support_when_flat
             )
     return _decision(situation, roles, value, kicks, positioning, float(p_now))
 

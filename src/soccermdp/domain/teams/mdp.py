@@ -96,23 +96,33 @@ def _team(
     robots and how many of them are on the field (not penalised).
     """
     out: list[RobotState] = []
-    on = 0
-    for k, r in enumerate(robots):
+    append, put = out.append, xy.append
+    n0 = len(xy)
+    goalies = 0
+    isfinite = math.isfinite
+    for r in robots:
         p = r.pose
         x, y = p.x, p.y
-        if not (-hx <= x <= hx and -hy <= y <= hy):  # rare: clamp; NaN is refused
-            check_finite(f"{key}[{k}].pose", x, y)
-            x, y = min(max(x, -hx), hx), min(max(y, -hy), hy)
-            p = Pose(x, y, p.theta)
-        if not math.isfinite(p.theta):
-            raise bad_heading(f"{key}[{k}].pose")
-        out.append(_robot_state(r.number, p, r.goalie or r.number == GOALIE_NUMBER, r.penalised, None))
-        if not r.penalised:
-            xy.append(x)
-            xy.append(y)
-            on += 1
-    check_roster(key, out)
-    return tuple(out), on
+        if not (-hx <= x <= hx and -hy <= y <= hy and isfinite(p.theta)):  # rare
+            k = len(out)
+            if not (-hx <= x <= hx and -hy <= y <= hy):  # clamp; NaN is refused
+                check_finite(f"{key}[{k}].pose", x, y)
+                x, y = min(max(x, -hx), hx), min(max(y, -hy), hy)
+                p = Pose(x, y, p.theta)
+            if not isfinite(p.theta):
+                raise bad_heading(f"{key}[{k}].pose")
+        number = r.number
+        goalie = r.goalie or number == GOALIE_NUMBER
+        if goalie:
+            goalies += 1
+        penalised = r.penalised
+        append(_robot_state(number, p, goalie, penalised, None))
+        if not penalised:
+            put(x)
+            put(y)
+    if goalies > 1 or len({r.id for r in out}) != len(out):
+        check_roster(key, out)  # raises, naming the robot
+    return tuple(out), (len(xy) - n0) // 2
 
 
 def situation_of(perception: Perception, preset: Preset, ball: Point) -> Situation:
