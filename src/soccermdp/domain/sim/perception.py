@@ -69,11 +69,6 @@ class _Truth:
     seen: dict[float, list[SeenRobot]]
     #: Per robot (state order): number, side, goalie.
     who: list[tuple[int, Side, bool]]
-    #: The same as columns: numbers, goalie flags; and each side's robots as one slice
-    #: ``(lo, hi)`` of the state order (absent when a side's robots are not contiguous).
-    nums: list[int]
-    goalies: list[bool]
-    spans: dict[Side, tuple[int, int]]
     #: The robots' keys, and their indices by the key objects' identity.
     keys: list[RobotKey]
     index: dict[int, int]
@@ -89,40 +84,6 @@ _seen = maker(SeenRobot)
 _point = maker(Point)
 _perception = maker(Perception)
 _memory = maker(BallMemory)
-_new = object.__new__
-_set_x, _set_y, _set_theta = Pose.x.__set__, Pose.y.__set__, Pose.theta.__set__  # type: ignore[attr-defined]
-_set_number, _set_pose = SeenRobot.number.__set__, SeenRobot.pose.__set__  # type: ignore[attr-defined]
-_set_goalie, _set_penalised = SeenRobot.goalie.__set__, SeenRobot.penalised.__set__  # type: ignore[attr-defined]
-
-
-def _seen_at(number: int, x: float, y: float, theta: float, goalie: bool) -> SeenRobot:
-    """``SeenRobot(number, Pose(x, y, theta), goalie, False)``, both objects built in one call.
-
-    The noisy perception builds one per robot per think (14 at 7 v 7): one Python call
-    instead of two, and no per-call argument tuples (tests/domain/sim/test_perception.py
-    checks it equals the constructors).
-    """
-    p = _new(Pose)
-    _set_x(p, x)
-    _set_y(p, y)
-    _set_theta(p, theta)
-    s = _new(SeenRobot)
-    _set_number(s, number)
-    _set_pose(s, p)
-    _set_goalie(s, goalie)
-    _set_penalised(s, False)
-    return s
-
-
-def _spans(sides: list[Side]) -> dict[Side, tuple[int, int]]:
-    """Each side whose robots are contiguous in ``sides``: its slice ``(lo, hi)``."""
-    out: dict[Side, tuple[int, int]] = {}
-    for side in set(sides):
-        lo = sides.index(side)
-        hi = lo + sides.count(side)
-        if all(s is side for s in sides[lo:hi]):
-            out[side] = (lo, hi)
-    return out
 
 
 class Perceiver:
@@ -173,15 +134,11 @@ class Perceiver:
         last = self._truth_cache
         if last is not None and len(last.keys) == len(keys) and all(map(operator.is_, last.keys, keys)):
             who, index = last.who, last.index  # the same robots as at the last instant
-            nums, goalies, spans = last.nums, last.goalies, last.spans
         else:
             who = [(k.number, k.side, k.number == GOALIE_NUMBER) for k in keys]
             index = {id(k): i for i, k in enumerate(keys)}
-            nums = [w[0] for w in who]
-            goalies = [w[2] for w in who]
-            spans = _spans([w[1] for w in who])
         array = np.array([xs, ys, ths], dtype=np.float64) if self._noisy else _NO_ARRAY
-        t = _Truth(now, xs, ys, ths, ball, {}, who, nums, goalies, spans, keys, index, array)
+        t = _Truth(now, xs, ys, ths, ball, {}, who, keys, index, array)
         self._truth_for, self._truth_cache = now, t
         return t
 
@@ -228,17 +185,12 @@ class Perceiver:
                 self._poses = np.zeros(3 * n_rob)
             seen_poses(t.array, z, i_me, self._sigma, sign, self._poses)
             v = self._poses.tolist()
-            every = list(map(_seen_at, t.nums, v[0::3], v[1::3], v[2::3], t.goalies))
-            me = every[i_me]
-            span = t.spans.get(side)
-            if span is not None:  # the state's order, split by slicing: the loop below's lists
-                lo, hi = span
-                mates = every[lo:i_me] + every[i_me + 1 : hi]
-                opps = every[:lo] + every[hi:]
-            else:
-                for i, seen in enumerate(every):
-                    if i != i_me:
-                        (mates if who[i][1] is side else opps).append(seen)
+            for i, (num, rside, goalie) in enumerate(who):
+                seen = _seen(num, _pose(v[3 * i], v[3 * i + 1], v[3 * i + 2]), goalie, False)
+                if i == i_me:
+                    me = seen
+                else:
+                    (mates if rside is side else opps).append(seen)
         else:
             exact = self._exact_seen(t, sign)
             me = exact[i_me]
