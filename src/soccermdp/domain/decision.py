@@ -122,9 +122,13 @@ def _constants(f: FieldSpec, params: DecisionParams) -> _Constants:
     """``grid_for``, ``kick_set`` and ``max_sweeps`` of (``f``, ``params``), looked up by identity.
 
     Those three caches hash the field and the parameters (frozen dataclasses of a dozen and
-    two dozen fields, hashed afresh on every call) once per decision; a team's brains decide
-    with the same two objects think after think.  Kept because it earns its keep: see the
-    measurement in CHANGELOG ("Unreleased").
+    two dozen fields, hashed afresh on every call) once per decision; a brain decides with
+    the same two objects think after think (an ``mdp_variant`` robot with its own equal
+    copy of the parameters).  The objects are those ``grid_for`` returns while its cache
+    holds them (64 grids: the warm start's ``start.grid is grid`` holds as before).
+    1.5 us a decision saved; kept as part of the think's glue trimmed in issue 16 (with the
+    fastnew annotations of the mdp team and the leaner ``situation_of``): together 1.085x on
+    the mdp-aligned PLAYING think at 3 v 3 and 1.04x at 7 v 7 (paired runs, 2026-12-21).
     """
     hit = _CONSTANTS.get(id(params))
     if hit is not None and hit[0] is params and hit[1] is f:

@@ -76,10 +76,12 @@ def go_to(
         ux, uy = dx / dist, dy / dist
     else:
         wx = wy = ux = uy = 0.0
-    # The robots, then the obstacles, in _discs' order; the far ones are skipped inline (most
-    # of them: one hypot each), the push is _push's. Kept because it earns its keep: see
-    # CHANGELOG ("Unreleased"): the tuples _discs builds and the loop over them were a tenth
-    # of a think of the mdp team.
+    # The robots, then the obstacles; a far one (most of them) costs one hypot, the push is
+    # _push's. The same arithmetic in the same order as collecting every disc as a tuple
+    # first (tests/domain/skills/test_goto_reference.py). Kept because it earns its keep
+    # (issue 16, measured 2026-12-21 on the shared 2-core VM, CPU time): 16.6 -> 9.4 us a call
+    # at 7 v 7 and 6.0 -> 4.5 us at 3 v 3 (perceptions recorded from mdp-aligned matches),
+    # 1.06x on the mdp-aligned PLAYING think at 3 v 3, 1.03x at 7 v 7 (paired runs).
     mx, my = me.x, me.y
     radius, influence, hypot = body.radius, params.influence, math.hypot
     for group in (perception.teammates, perception.opponents):

@@ -75,7 +75,8 @@ _NOBODY = (RobotState(-1, Pose(0.0, 0.0), penalised=True),)
 _robot_state = maker(RobotState)
 _value_grid = maker(ValueGrid)
 #: Annotation(role, kicks, chosen_kick, opponent_kick, positioning_target, mode, value), every
-#: field given (see fastnew; one a think)
+#: field given (fastnew: 0.8-1.1 us instead of 1.7-2.6 us with keywords, one a think; part of
+#: the glue trimmed in issue 16, see decision._constants for what it saves together)
 _annotation = maker(Annotation)
 
 
