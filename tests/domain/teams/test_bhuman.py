@@ -9,18 +9,20 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from soccermdp.domain.config import PRESETS, FieldSpec
+from soccermdp.domain.config import PRESETS, FieldSpec, preset
 from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.sim.types import BALL_RADIUS
 from soccermdp.domain.skills.areas import own_penalty_area
 from soccermdp.domain.teams.bhuman import (
     DEFAULT_BHUMAN,
+    best_forward_spot,
     bob_pose,
     goalie_pose,
     make_bhuman,
     shot_rating,
     striker_choice,
 )
+from soccermdp.domain.teams.passing import path_free
 from soccermdp.domain.teams.sectors import POST_RADIUS, free_sectors, goal_sector, opening_angle
 from tests.domain.skills.kinematic import perception
 
@@ -181,3 +183,35 @@ def test_goalie_brain_walks_to_its_guard_pose() -> None:
     _, ann = brain.think(perception(Pose(-2.7, 0.0), ball, [(2, Pose(0.0, 0.0))], number=1))
     assert ann.role == "G"
     assert ann.positioning_target == goalie_pose(preset.field, ball).point
+
+
+def _reference_spot(
+    field: FieldSpec, ball: Point, base: Point, opponents: np.ndarray, max_kick: float
+) -> Point:
+    """best_forward_spot as it was before issue 16's speed change (meshgrid and linspace)."""
+    offsets = np.linspace(-0.75, 0.75, 7)
+    gx, gy = np.meshgrid(base.x + offsets, base.y + offsets, indexing="ij")
+    pts = np.column_stack((gx.ravel(), gy.ravel()))
+    hx, hy, hg = field.half_length, field.half_width, 0.5 * field.goal_width
+    pts[:, 0] = np.clip(pts[:, 0], -hx + 0.3, hx - 0.3)
+    pts[:, 1] = np.clip(pts[:, 1], -hy + 0.3, hy - 0.3)
+    near = np.exp(-0.5 * ((pts[:, 0] - base.x) ** 2 + (pts[:, 1] - base.y) ** 2) / 0.5**2)
+    arrive = path_free(ball.x, ball.y, pts, opponents)
+    angle = np.arctan2(hg - pts[:, 1], hx - pts[:, 0]) - np.arctan2(-hg - pts[:, 1], hx - pts[:, 0])
+    d = np.hypot(hx - pts[:, 0], pts[:, 1])
+    reach = np.clip((1.1 * max_kick - d) / (0.5 * max_kick), 0.1, 1.0)
+    goal = np.clip(angle / math.radians(40.0), 0.0, 1.0) * reach
+    k = int(np.argmax(near * arrive * (0.2 + goal)))
+    return Point(float(pts[k, 0]), float(pts[k, 1]))
+
+
+def test_the_forward_spot_is_the_reference_one_bit_for_bit() -> None:
+    field = preset("spl2023").field
+    rng = np.random.default_rng(16)
+    for _ in range(500):
+        opponents = rng.uniform(-5.0, 5.0, (int(rng.integers(0, 8)), 2))
+        ball, base = Point(*rng.uniform(-5.0, 5.0, 2)), Point(*rng.uniform(-5.5, 5.5, 2))
+        kick = float(rng.choice([2.0, 4.5, 6.0]))
+        got = best_forward_spot(field, ball, base, opponents, kick)
+        want = _reference_spot(field, ball, base, opponents, kick)
+        assert (got.x, got.y) == (want.x, want.y)

@@ -269,13 +269,23 @@ def role_targets(
     return out
 
 
+#: The offsets (m) of best_forward_spot's 7 x 7 grid round its base: 0.25 m apart.
+_SPOTS = np.linspace(-0.75, 0.75, 7)
+_SPOTS.setflags(write=False)
+
+
 def best_forward_spot(
     field: FieldSpec, ball: Point, base: Point, opponents: FloatArray, max_kick: float
 ) -> Point:
     """Forward.cpp's rating, on a 7 x 7 grid (0.25 m) round the base: near base x pass x goal angle."""
-    offsets = np.linspace(-0.75, 0.75, 7)
-    gx, gy = np.meshgrid(base.x + offsets, base.y + offsets, indexing="ij")
-    pts = np.column_stack((gx.ravel(), gy.ravel()))
+    # The grid as meshgrid(base.x + offsets, base.y + offsets, indexing="ij"), raveled: row
+    # i * 7 + j is (base.x + offsets[i], base.y + offsets[j]), the same sums, written into one
+    # array. Kept because it earns its keep (issue 16, measured 2026-12-21): meshgrid, its
+    # broadcasting and linspace were a sixth of a bhuman v bhuman match at 7 v 7.
+    pts = np.empty((_SPOTS.size * _SPOTS.size, 2))
+    grid = pts.reshape(_SPOTS.size, _SPOTS.size, 2)  # a view of pts
+    grid[:, :, 0] = (base.x + _SPOTS)[:, None]
+    grid[:, :, 1] = base.y + _SPOTS
     hx, hy, hg = field.half_length, field.half_width, 0.5 * field.goal_width
     pts[:, 0] = np.clip(pts[:, 0], -hx + 0.3, hx - 0.3)
     pts[:, 1] = np.clip(pts[:, 1], -hy + 0.3, hy - 0.3)
