@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 
 from soccermdp.domain.config import PRESETS
 from soccermdp.domain.frame import Point, Pose
+from soccermdp.domain.teams import helios
 from soccermdp.domain.teams.formation_table import FormationTable
 from soccermdp.domain.teams.helios import (
     _MIRROR,
@@ -178,3 +179,9 @@ def test_players_without_the_ball_take_their_formation_slots() -> None:
         _, ann = brain.think(perception(own[n], ball, mates, [(1, Pose(4.3, 0.0, math.pi))], number=n))
         spots = formation_positions(field, ball, 5)
         assert ann.positioning_target == spots[n - 3]
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.floats(0.0, 20.0) | st.sampled_from([0.0, 5e-324, 1e-300, 1e-9]), st.integers(2, 250))
+def test_course_points_are_numpys_linspace_bit_for_bit(length: float, n: int) -> None:
+    assert helios._linspace(length, n).tobytes() == np.linspace(0.0, length, n).tobytes()

@@ -159,13 +159,38 @@ def course_margin(
         return math.inf
     length = math.hypot(target.x - ball.x, target.y - ball.y)
     n = max(2, math.ceil(length / step) + 1)
-    s = np.linspace(0.0, length, n)
+    s = _linspace(length, n)
     ux, uy = (target.x - ball.x) / max(length, 1e-9), (target.y - ball.y) / max(length, 1e-9)
     px, py = ball.x + s * ux, ball.y + s * uy
     t_ball = roll_times(distance, s, deceleration)
     d = np.hypot(px[None, :] - opponents[:, 0][:, None], py[None, :] - opponents[:, 1][:, None])
     t_opp = np.maximum(d - controls[:, None], 0.0) / speed
-    return float((t_opp - t_ball[None, :]).min())
+    return float(_min(t_opp - t_ball[None, :], axis=None))
+
+
+#: ndarray.min's reduction, called without its Python wrapper (the same ufunc reduce).
+_min = np.minimum.reduce
+
+
+def _linspace(length: float, n: int) -> FloatArray:
+    """``np.linspace(0.0, length, n)`` for n >= 2, bit for bit (numpy's own steps, without
+    its argument handling; tests/domain/teams/test_helios.py checks it against numpy).
+
+    Kept because it earns its keep (issue 16, measured 2026-12-21): linspace and the min's
+    wrapper were a fifth of a helios v helios match at 7 v 7 (course_margin runs for every
+    course the holder rates, every think).
+    """
+    div = n - 1
+    step = length / div
+    y = np.arange(n, dtype=np.float64)
+    if step == 0.0:  # numpy's branch for a zero (or denormal) step
+        y /= div
+        y *= length
+    else:
+        y *= step
+    y += 0.0
+    y[-1] = length
+    return y
 
 
 @dataclass(frozen=True, slots=True)
