@@ -74,6 +74,10 @@ def _clamp(preset: Preset, x: float, y: float) -> tuple[float, float]:
 _NOBODY = (RobotState(-1, Pose(0.0, 0.0), penalised=True),)
 _robot_state = maker(RobotState)
 _value_grid = maker(ValueGrid)
+#: Annotation(role, kicks, chosen_kick, opponent_kick, positioning_target, mode, value), every
+#: field given (fastnew: 0.8-1.1 us instead of 1.7-2.6 us with keywords, one a think; part of
+#: the glue trimmed in issue 16, see decision._constants for what it saves together)
+_annotation = maker(Annotation)
 
 
 def value_grid(d: Decision) -> ValueGrid:
@@ -93,23 +97,33 @@ def _team(
     robots and how many of them are on the field (not penalised).
     """
     out: list[RobotState] = []
-    on = 0
-    for k, r in enumerate(robots):
+    append, put = out.append, xy.append
+    n0 = len(xy)
+    goalies = 0
+    isfinite = math.isfinite
+    for r in robots:
         p = r.pose
         x, y = p.x, p.y
-        if not (-hx <= x <= hx and -hy <= y <= hy):  # rare: clamp; NaN is refused
-            check_finite(f"{key}[{k}].pose", x, y)
-            x, y = min(max(x, -hx), hx), min(max(y, -hy), hy)
-            p = Pose(x, y, p.theta)
-        if not math.isfinite(p.theta):
-            raise bad_heading(f"{key}[{k}].pose")
-        out.append(_robot_state(r.number, p, r.goalie or r.number == GOALIE_NUMBER, r.penalised, None))
-        if not r.penalised:
-            xy.append(x)
-            xy.append(y)
-            on += 1
-    check_roster(key, out)
-    return tuple(out), on
+        if not (-hx <= x <= hx and -hy <= y <= hy and isfinite(p.theta)):  # rare
+            k = len(out)
+            if not (-hx <= x <= hx and -hy <= y <= hy):  # clamp; NaN is refused
+                check_finite(f"{key}[{k}].pose", x, y)
+                x, y = min(max(x, -hx), hx), min(max(y, -hy), hy)
+                p = Pose(x, y, p.theta)
+            if not isfinite(p.theta):
+                raise bad_heading(f"{key}[{k}].pose")
+        number = r.number
+        goalie = r.goalie or number == GOALIE_NUMBER
+        if goalie:
+            goalies += 1
+        penalised = r.penalised
+        append(_robot_state(number, p, goalie, penalised, None))
+        if not penalised:
+            put(x)
+            put(y)
+    if goalies > 1 or len({r.id for r in out}) != len(out):
+        check_roster(key, out)  # raises, naming the robot
+    return tuple(out), (len(xy) - n0) // 2
 
 
 def situation_of(perception: Perception, preset: Preset, ball: Point) -> Situation:
@@ -165,7 +179,7 @@ class DecisionCoreKick:
         kick = d.kicks.kick(brain._chosen(d))
         cmd = approach_and_kick(perception, brain.body, d.kicks.ball, kick.angle, kick.distance)
         chosen = KickCandidate(kick.target, kick.q)
-        return cmd, Annotation("K", _candidates(d), chosen, opp_kick, mode="kick", value=value_grid(d))
+        return cmd, _annotation("K", _candidates(d), chosen, opp_kick, None, "kick", value_grid(d))
 
 
 @dataclass(frozen=True, slots=True)
@@ -192,7 +206,7 @@ class Eq19Positioning:
             return None
         b, t = d.kicks.ball, choice.target
         cmd = go_to(perception, brain.body, Pose(t.x, t.y, math.atan2(b.y - t.y, b.x - t.x)))
-        return cmd, Annotation("P", (), best, opp_kick, t, choice.mode, value=value_grid(d))
+        return cmd, _annotation("P", (), best, opp_kick, t, choice.mode, value_grid(d))
 
 
 @dataclass(frozen=True, slots=True)
@@ -207,7 +221,7 @@ class FormationPositioning:
         others = sorted(r.id for r in d.situation.own if d.roles.by_id.get(r.id) is Role.POSITIONING)
         t = formation_target(brain.field, b, others.index(me) if me in others else 0)
         cmd = go_to(perception, brain.body, Pose(t.x, t.y, math.atan2(b.y - t.y, b.x - t.x)))
-        return cmd, Annotation("P", (), best, opp_kick, t, "formation", value=value_grid(d))
+        return cmd, _annotation("P", (), best, opp_kick, t, "formation", value_grid(d))
 
 
 @dataclass(frozen=True, slots=True)
@@ -298,7 +312,7 @@ class MdpBrain(TeamBrain):
                 perception, self.body, self.field, on_field, None, self.max_kick,
                 guard=guard.pose(self.field, on_field),
             )
-            return act.command, Annotation("G", positioning_target=act.target, mode="guard")
+            return act.command, _annotation("G", (), None, None, act.target, "guard", None)
         me = perception.me.number
         situation = situation_of(perception, self.preset, ball)
         if self.maker.model is None:
@@ -324,7 +338,7 @@ class MdpBrain(TeamBrain):
             perception, self.body, self.field, b, clear, self.max_kick, guard=guard.pose(self.field, b)
         )
         if act.clearing:
-            return act.command, Annotation(
+            return act.command, _annotation(
                 "G",
                 _candidates(d),
                 best,
@@ -333,7 +347,7 @@ class MdpBrain(TeamBrain):
                 "clear",
                 value_grid(d),
             )
-        return act.command, Annotation("G", (), best, opp_kick, act.target, "guard", value_grid(d))
+        return act.command, _annotation("G", (), best, opp_kick, act.target, "guard", value_grid(d))
 
     def _guarding(self, perception: Perception, ball: Point) -> bool:
         """A goalie that will not clear acts on nothing the decision core says: it skips it.
