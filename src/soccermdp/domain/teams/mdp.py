@@ -30,6 +30,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from soccermdp.domain.config import FieldSpec, Preset
+from soccermdp.domain.coordination import Assignment, CoordinationParams, coordinate
 from soccermdp.domain.decision import Decision, DecisionMaker
 from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point, Pose
@@ -196,6 +197,42 @@ class Eq19Positioning:
 
 
 @dataclass(frozen=True, slots=True)
+class CoordinatedPositioning:
+    """Issue 14's positioning: every robot computes the team's assignment of its positioning
+    robots to whole-field attack and defence targets and takes its own slot
+    (:mod:`soccermdp.domain.coordination`); the brain keeps the last assignment for the
+    hysteresis.  With one positioning robot it is the paper's eq. 19 (:class:`Eq19Positioning`).
+    """
+
+    params: CoordinationParams = CoordinationParams()
+
+    def act(
+        self, brain: MdpBrain, perception: Perception, d: Decision, best: KickCandidate,
+        opp_kick: KickCandidate,
+    ) -> tuple[RobotCommand, Annotation] | None:
+        team = d.roles.positioning
+        if len(team) < 2:
+            brain.assignment = None
+            return _EQ19.act(brain, perception, d, best, opp_kick)
+        s = d.situation
+        xy = np.array([(r.pose.x, r.pose.y) for r in team], dtype=np.float64)
+        speeds = np.array([s.speed_of(r) for r in team], dtype=np.float64)
+        weight = d.p_now if s.params.opponent_term else 1.0
+        a = coordinate(
+            brain.field, d.value, d.kicks, weight, [r.id for r in team], xy, speeds, s.opp_xy,
+            brain.assignment, self.params,
+        )
+        brain.assignment = a
+        slot = a.slot(perception.me.number)
+        if slot is None:
+            return None
+        t, kind = slot
+        b = d.kicks.ball
+        cmd = go_to(perception, brain.body, Pose(t.x, t.y, math.atan2(b.y - t.y, b.x - t.x)))
+        return cmd, Annotation("P", (), best, opp_kick, t, kind, value=value_grid(d))
+
+
+@dataclass(frozen=True, slots=True)
 class FormationPositioning:
     """The priority team's ball-following formation (an ablation of eq. 19)."""
 
@@ -234,7 +271,8 @@ class MdpVariant:
     The behaviours are strategy objects, given to the brain when it is made.
     """
 
-    #: Eq19Positioning(): the paper's; FormationPositioning(): the priority team's formation.
+    #: Eq19Positioning(): the paper's; FormationPositioning(): the priority team's formation;
+    #: CoordinatedPositioning(): one assignment of the team's positioning robots (issue 14).
     positioning: PositioningStrategy = Eq19Positioning()
     #: DecisionCoreKick(): the kicking decision; GoalCentreKick(): shoot at the goal centre.
     kicking: KickerStrategy = DecisionCoreKick()
@@ -257,7 +295,8 @@ class MdpVariant:
             if not math.isfinite(v) or v < 0.0:
                 raise InputError(key, f"must be a finite number >= 0, got {v!r}")
         for key, kind, known in (
-            ("positioning", PositioningStrategy, "Eq19Positioning, FormationPositioning"),
+            ("positioning", PositioningStrategy,
+             "Eq19Positioning, FormationPositioning, CoordinatedPositioning"),
             ("kicking", KickerStrategy, "DecisionCoreKick, GoalCentreKick"),
             ("goalie", GuardStrategy, "ArcGuard, BisectorGuard"),
         ):
@@ -268,6 +307,7 @@ class MdpVariant:
 
 #: The paper's team.
 PAPER = MdpVariant()
+_EQ19 = Eq19Positioning()
 
 
 class MdpBrain(TeamBrain):
@@ -288,6 +328,8 @@ class MdpBrain(TeamBrain):
         else:
             self.maker = DecisionMaker()
         self._commit: tuple[int, Point] | None = None  # (kick index, ball when chosen)
+        #: The team's last coordinated assignment as this robot computed it (CoordinatedPositioning).
+        self.assignment: Assignment | None = None
         self.last_decision: Decision | None = None
 
     def play(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:

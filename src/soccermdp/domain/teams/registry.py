@@ -12,6 +12,7 @@ from soccermdp.domain.teams.dominant import make_dominant
 from soccermdp.domain.teams.helios import make_helios
 from soccermdp.domain.teams.mdp import (
     BisectorGuard,
+    CoordinatedPositioning,
     FormationPositioning,
     GoalCentreKick,
     MdpVariant,
@@ -165,6 +166,14 @@ _TEAMS: tuple[TeamSpec, ...] = (
         "mdp-keeper whose shots must beat the goalkeeper: the other team's goalie alone intercepts,"
         " as in mdp-intercept (body + ball radius, walking speed while the ball rolls)",
         mdp_variant(MdpVariant(goalie=BisectorGuard()), {**INTERCEPT, "block_goalie_only": True}),
+    ),
+    TeamSpec(
+        "mdp-coord",
+        "mdp-aligned whose positioning robots share one assignment, computed alike by each without"
+        " talking, to whole-field attack targets (local maxima of the ball's value) and defence"
+        " targets (covering the opponents' best kicks), split by p_now, with hysteresis; one"
+        " positioning robot: eq. 19 (issue 14; docs/teams.md)",
+        mdp_variant(MdpVariant(positioning=CoordinatedPositioning()), {"align_time": ALIGN_TIME}),
     ),
     TeamSpec(
         "mdp-learned",

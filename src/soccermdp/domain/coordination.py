@@ -1,0 +1,282 @@
+"""Coordinated positioning without communication (issue 14; the paper's future work).
+
+Eq. 19 lets every positioning robot choose alone, inside its own reach disk: with five of
+them nothing stops two from taking the same spot, or all from attacking.  Here every robot
+computes, from its own world model, one assignment of *all* its team's positioning robots
+(not the goalie, not the kicker) to targets, and takes its own slot.  Nothing is sent: with
+equal beliefs every robot reaches the same assignment (the inputs are sorted by robot
+number, the targets by score, and ties are broken by those orders).
+
+The targets, from the decision's ball-control value (the paper's suggestion: "move to the
+local maxima and minima of the whole ball-control state space and not only to its
+reachable subspace"):
+
+* **attack**: local maxima, over the whole field, of the expected value of the ball at a
+  cell received by one of ours :data:`CoordinationParams.receive_slack` m from it,
+  ``S = p V(., 0) + (1 - p) V(., 1)`` with MODEL.md's ``p = e / (e + s)`` (e: the nearest
+  opponent's distance).  V(., 0) alone is a plateau of gamma wherever a shot is in range;
+  the opponents' distance and their layer break it.  Cells near the ball are the kicker's.
+* **defence**: places covering the opponents' best kicks from the ball: for each of their
+  kicks, best first, the point ``cover_fraction`` of the way from its target (from the ball,
+  for a shot) to the centre of our goal.
+
+Each kind is thinned so that two targets are ``separation`` m apart at least.  How many of
+each: ``round(p_now n)`` attack targets for ``n`` robots, eq. 19's balance of the two
+outcomes by p_now (the probability our team kicks next), kept while ``p_now n`` stays within
+``0.5 + count_margin`` of the count already held.  The robots are assigned to the targets by
+:func:`scipy.optimize.linear_sum_assignment` on time to reach, minus ``hold_bonus`` seconds
+for a target within ``hold_radius`` of the robot's previous one (hysteresis: each robot keeps
+the team's last assignment in its own brain; noise then does not swap slots every cycle).
+
+Pure: no files, no sockets; the caller keeps the previous :class:`Assignment`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from soccermdp.domain.config import FieldSpec
+from soccermdp.domain.frame import Point
+from soccermdp.domain.kicking import KickEvaluation, Outcome
+from soccermdp.domain.mdp import BallControlValue
+from soccermdp.errors import InputError
+
+ATTACK = "attack"
+DEFEND = "defend"
+
+
+@dataclass(frozen=True, slots=True)
+class CoordinationParams:
+    """How the coordinated positioning chooses its targets and holds its slots."""
+
+    #: Two targets of one kind are at least this far apart (m).
+    separation: float = 1.0
+    #: No attack target within this of the ball (m): that is the kicker's space.
+    ball_clearance: float = 1.0
+    #: An attack target is valued as a ball received by one of ours this far (m) from it.
+    receive_slack: float = 0.5
+    #: A defence target lies this fraction of the way from a threat to our goal's centre.
+    cover_fraction: float = 0.35
+    #: Targets are kept this far (m) inside the touch lines and goal lines.
+    margin: float = 0.3
+    #: A target within this (m) of a robot's previous target continues its slot ...
+    hold_radius: float = 0.75
+    #: ... and costs this many seconds less (hysteresis).
+    hold_bonus: float = 3.0
+    #: The attack count changes only when p_now n leaves the held count by 0.5 + this.
+    count_margin: float = 0.25
+
+    def __post_init__(self) -> None:
+        for key in ("separation", "ball_clearance", "receive_slack", "margin", "hold_radius",
+                    "hold_bonus", "count_margin"):
+            v = getattr(self, key)
+            if not math.isfinite(v) or v < 0.0:
+                raise InputError(key, f"must be a finite number >= 0, got {v!r}")
+        if not 0.0 <= self.cover_fraction <= 1.0:
+            raise InputError("cover_fraction", f"must lie in [0, 1], got {self.cover_fraction!r}")
+
+
+@dataclass(frozen=True, eq=False)
+class Assignment:
+    """Which positioning robot goes where: ``targets[k]`` (x, y) and ``kinds[k]`` for ``ids[k]``.
+
+    ``ids`` ascending.  ``n_attack``: how many attack targets the split chose (the count the
+    next cycle's hysteresis holds).
+    """
+
+    ids: tuple[int, ...]
+    targets: np.ndarray
+    kinds: tuple[str, ...]
+    n_attack: int
+
+    def slot(self, robot: int) -> tuple[Point, str] | None:
+        """The target and kind of ``robot``; None when it has no slot."""
+        if robot not in self.ids:
+            return None
+        k = self.ids.index(robot)
+        return Point(float(self.targets[k, 0]), float(self.targets[k, 1])), self.kinds[k]
+
+    def previous_of(self, robot: int) -> np.ndarray | None:
+        """The (x, y) target ``robot`` held, as a length-2 array; None when it had none."""
+        if robot not in self.ids:
+            return None
+        out: np.ndarray = self.targets[self.ids.index(robot)]
+        return out
+
+
+def attack_split(p_now: float, n: int, held: int | None, margin: float) -> int:
+    """How many of ``n`` positioning robots attack: ``round(p_now n)``, with hysteresis.
+
+    The count ``held`` from the previous cycle stays while ``p_now n`` is within
+    ``0.5 + margin`` of it (rounding half up; then clipped to [0, n]).
+    """
+    want = p_now * n
+    if held is not None and 0 <= held <= n and abs(want - held) <= 0.5 + margin:
+        return held
+    return min(max(math.floor(want + 0.5), 0), n)
+
+
+def _thin(points: np.ndarray, order: np.ndarray, count: int, separation: float) -> np.ndarray:
+    """The first ``count`` of ``points`` in ``order`` that lie ``separation`` from every earlier pick.
+
+    Greedy: one vectorised suppression per pick (``count`` steps, not one per point).
+    """
+    pts = points[order]
+    alive = np.ones(pts.shape[0], dtype=bool)
+    picked: list[int] = []
+    s2 = separation * separation
+    while len(picked) < count:
+        left = np.flatnonzero(alive)
+        if left.size == 0:
+            break
+        k = int(left[0])
+        picked.append(k)
+        d = pts - pts[k]
+        alive &= (d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]) >= s2
+        alive[k] = False
+    out: np.ndarray = pts[np.array(picked, dtype=np.int64)].reshape(len(picked), 2)
+    return out
+
+
+def attack_map(value: BallControlValue, opp_xy: np.ndarray, slack: float) -> np.ndarray:
+    """S(i, j): the ball at cell (i, j) received by one of ours ``slack`` m away (module doc)."""
+    g = value.grid
+    if opp_xy.shape[0] == 0:
+        return np.asarray(value.own, dtype=np.float64)
+    dx = g.xs[:, None, None] - opp_xy[None, None, :, 0]
+    dy = g.ys[None, :, None] - opp_xy[None, None, :, 1]
+    e = np.sqrt((dx * dx + dy * dy).min(axis=2))
+    s = e + slack
+    p = np.divide(e, s, out=np.full_like(e, 0.5), where=s > 0.0)
+    out: np.ndarray = p * value.own + (1.0 - p) * value.opp
+    return out
+
+
+def local_maxima(s: np.ndarray) -> np.ndarray:
+    """Cells whose value no 8-neighbour exceeds (a plateau counts every cell), as a mask."""
+    pad = np.pad(s, 1, mode="constant", constant_values=-np.inf)
+    win = np.lib.stride_tricks.sliding_window_view(pad, (3, 3))
+    out: np.ndarray = s >= win.max(axis=(2, 3))
+    return out
+
+
+def attack_targets(
+    field: FieldSpec, value: BallControlValue, ball: Point, opp_xy: np.ndarray, count: int,
+    params: CoordinationParams,
+) -> np.ndarray:
+    """``count`` attack targets (k, 2), best first: local maxima of :func:`attack_map` first,
+    then the best other cells, ``separation`` apart, none within ``ball_clearance`` of the ball."""
+    if count <= 0:
+        return np.empty((0, 2))
+    g = value.grid
+    s = attack_map(value, opp_xy, params.receive_slack)
+    xy = np.stack(np.broadcast_arrays(g.xs[:, None], g.ys[None, :]), axis=-1).reshape(-1, 2)
+    flat = s.reshape(-1)
+    maxima = local_maxima(s).reshape(-1)
+    far = np.hypot(xy[:, 0] - ball.x, xy[:, 1] - ball.y) >= params.ball_clearance
+    hx, hy = field.half_length - params.margin, field.half_width - params.margin
+    inside = (np.abs(xy[:, 0]) <= hx) & (np.abs(xy[:, 1]) <= hy)
+    ok = far & inside
+    if not ok.any():
+        ok = np.ones_like(ok)
+    # order: local maxima first, each group by score descending, ties by cell index
+    order = np.lexsort((np.arange(flat.size), -flat, ~maxima))
+    order = order[ok[order]]
+    out = _thin(xy, order, count, params.separation)
+    if out.shape[0] < count:  # a field too small for the separation: repeat the best
+        fill = np.repeat(xy[order[:1]], count - out.shape[0], axis=0)
+        out = np.concatenate((out, fill))
+    return out
+
+
+def defence_targets(
+    field: FieldSpec, kicks: KickEvaluation, count: int, params: CoordinationParams
+) -> np.ndarray:
+    """``count`` defence targets (k, 2): cover points of the opponents' kicks, their best first."""
+    if count <= 0:
+        return np.empty((0, 2))
+    b = kicks.ball
+    o = kicks.outcomes
+    threat = kicks.targets.copy()
+    shot = o == Outcome.GOAL_AGAINST.value
+    threat[shot] = (b.x, b.y)  # a shot is covered between the ball and the goal
+    usable = shot | (o == Outcome.FIELD.value)
+    goal = np.array([-field.half_length, 0.0])
+    cover = threat + params.cover_fraction * (goal - threat)
+    hx, hy = field.half_length - params.margin, field.half_width - params.margin
+    cover[:, 0] = np.clip(cover[:, 0], -hx, hx)
+    cover[:, 1] = np.clip(cover[:, 1], -hy, hy)
+    q = kicks.q_them
+    order = np.lexsort((np.arange(q.size), q, ~usable))  # usable first, their best (lowest Q) first
+    out = _thin(cover, order, count, params.separation)
+    if out.shape[0] < count:
+        ball_cover = np.array([[b.x, b.y]]) + params.cover_fraction * (goal - np.array([b.x, b.y]))
+        out = np.concatenate((out, np.repeat(ball_cover, count - out.shape[0], axis=0)))
+    return out
+
+
+def assignment_cost(
+    robots_xy: np.ndarray, speeds: np.ndarray, targets: np.ndarray, previous: np.ndarray,
+    params: CoordinationParams,
+) -> np.ndarray:
+    """Cost (n robots x m targets): seconds to walk there, minus ``hold_bonus`` for a target
+    within ``hold_radius`` of the robot's previous one (``previous`` (n, 2), NaN: none)."""
+    d = np.hypot(robots_xy[:, None, 0] - targets[None, :, 0], robots_xy[:, None, 1] - targets[None, :, 1])
+    cost: np.ndarray = d / speeds[:, None]
+    held = np.hypot(previous[:, None, 0] - targets[None, :, 0], previous[:, None, 1] - targets[None, :, 1])
+    cost -= params.hold_bonus * (held <= params.hold_radius)  # NaN compares False: no bonus
+    return cost
+
+
+def solve_assignment(cost: np.ndarray) -> np.ndarray:
+    """``cols[i]``: the target of row i, minimising the total cost (rows in robot order).
+
+    linear_sum_assignment is deterministic for a given matrix; the caller orders the rows by
+    robot number and the columns by target order, so equal inputs give equal answers.
+    """
+    rows, cols = linear_sum_assignment(cost)
+    out = np.empty(cost.shape[0], dtype=np.int64)
+    out[rows] = cols
+    return out
+
+
+def coordinate(
+    field: FieldSpec,
+    value: BallControlValue,
+    kicks: KickEvaluation,
+    p_now: float,
+    ids: tuple[int, ...] | list[int],
+    robots_xy: np.ndarray,
+    speeds: np.ndarray,
+    opp_xy: np.ndarray,
+    previous: Assignment | None = None,
+    params: CoordinationParams = CoordinationParams(),
+) -> Assignment:
+    """The team's assignment of its positioning robots ``ids`` (at ``robots_xy``, walking at
+    ``speeds``) to attack and defence targets (module doc); ``previous``: the last one."""
+    n = len(ids)
+    order = np.argsort(np.asarray(ids, dtype=np.int64), kind="stable")
+    sorted_ids = tuple(int(ids[k]) for k in order)
+    xy = np.asarray(robots_xy, dtype=np.float64)[order]
+    sp = np.asarray(speeds, dtype=np.float64)[order]
+    held = None if previous is None or len(previous.ids) != n else previous.n_attack
+    n_att = attack_split(p_now, n, held, params.count_margin)
+    targets = np.concatenate((
+        attack_targets(field, value, kicks.ball, opp_xy, n_att, params),
+        defence_targets(field, kicks, n - n_att, params),
+    ))
+    kinds = (ATTACK,) * n_att + (DEFEND,) * (n - n_att)
+    prev = np.full((n, 2), np.nan)
+    if previous is not None:
+        for k, r in enumerate(sorted_ids):
+            p = previous.previous_of(r)
+            if p is not None:
+                prev[k] = p
+    cols = solve_assignment(assignment_cost(xy, sp, targets, prev, params))
+    out = targets[cols]
+    out.setflags(write=False)
+    return Assignment(sorted_ids, out, tuple(kinds[c] for c in cols), n_att)
