@@ -399,3 +399,24 @@ def contract_values(cls: type) -> st.SearchStrategy[Any]:
     hints = typing.get_type_hints(cls)
     kwargs = {f.name: _field_strategy(hints[f.name], f.metadata) for f in dataclasses.fields(cls)}
     return st.builds(cls, **kwargs)
+
+
+# ------------------------------------------------------------------- coordinated positioning
+
+
+@st.composite
+def squad_scenes(
+    draw: st.DrawFn, hx: float, hy: float, n_own: int, n_opp: int
+) -> tuple[tuple[float, float], list[tuple[float, float]], list[tuple[float, float]]]:
+    """A ball and the field players of two teams on a field of half sizes ``hx`` x ``hy``
+    (goalies not included), every point pairwise more than 5 cm from every other."""
+    pts = draw(spots(hx, hy, 1 + n_own + n_opp, 1 + n_own + n_opp, gap=0.05))
+    return pts[0], pts[1 : 1 + n_own], pts[1 + n_own :]
+
+
+@st.composite
+def cost_matrices(draw: st.DrawFn, max_n: int = 5) -> np.ndarray:
+    """A square n x n matrix of costs (1 <= n <= ``max_n``), non-negative, finite."""
+    n = draw(st.integers(1, max_n))
+    vals = draw(st.lists(st.floats(0.0, 100.0, allow_nan=False), min_size=n * n, max_size=n * n))
+    return np.array(vals, dtype=np.float64).reshape(n, n)

@@ -80,6 +80,10 @@ class CoordinationParams:
             raise InputError("cover_fraction", f"must lie in [0, 1], got {self.cover_fraction!r}")
 
 
+#: The parameters ``mdp-coord`` plays with (chosen, not tuned on results).
+DEFAULT_PARAMS = CoordinationParams()
+
+
 @dataclass(frozen=True, eq=False)
 class Assignment:
     """Which positioning robot goes where: ``targets[k]`` (x, y) and ``kinds[k]`` for ``ids[k]``.
@@ -120,25 +124,41 @@ def attack_split(p_now: float, n: int, held: int | None, margin: float) -> int:
     return min(max(math.floor(want + 0.5), 0), n)
 
 
+def _far(pts: np.ndarray, k: int, sep: float) -> np.ndarray:
+    """Which of ``pts`` lie at least ``sep`` from ``pts[k]`` (``sep`` 0: anywhere but on it)."""
+    d = pts - pts[k]
+    d2 = d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]
+    out: np.ndarray = d2 >= sep * sep if sep > 0.0 else d2 > 0.0
+    return out
+
+
 def _thin(points: np.ndarray, order: np.ndarray, count: int, separation: float) -> np.ndarray:
     """The first ``count`` of ``points`` in ``order`` that lie ``separation`` from every earlier pick.
 
-    Greedy: one vectorised suppression per pick (``count`` steps, not one per point).
+    Greedy: one vectorised suppression per pick (``count`` steps, not one per point).  When
+    fewer than ``count`` are that far apart, the rest come at half the separation, then at
+    any distance > 0 (distinct points), then repeated, so every robot still gets a target.
     """
     pts = points[order]
-    alive = np.ones(pts.shape[0], dtype=bool)
+    if pts.shape[0] == 0:
+        return np.empty((0, 2))
     picked: list[int] = []
-    s2 = separation * separation
-    while len(picked) < count:
-        left = np.flatnonzero(alive)
-        if left.size == 0:
+    for sep in (separation, 0.5 * separation, 0.0):
+        alive = np.ones(pts.shape[0], dtype=bool)
+        for k in picked:
+            alive &= _far(pts, k, sep)
+        while len(picked) < count:
+            left = np.flatnonzero(alive)
+            if left.size == 0:
+                break
+            k = int(left[0])
+            picked.append(k)
+            alive &= _far(pts, k, sep)
+        if len(picked) == count:
             break
-        k = int(left[0])
-        picked.append(k)
-        d = pts - pts[k]
-        alive &= (d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]) >= s2
-        alive[k] = False
-    out: np.ndarray = pts[np.array(picked, dtype=np.int64)].reshape(len(picked), 2)
+    while len(picked) < count:
+        picked.append(picked[0])
+    out: np.ndarray = pts[np.array(picked, dtype=np.int64)]
     return out
 
 
@@ -186,10 +206,7 @@ def attack_targets(
     # order: local maxima first, each group by score descending, ties by cell index
     order = np.lexsort((np.arange(flat.size), -flat, ~maxima))
     order = order[ok[order]]
-    out = _thin(xy, order, count, params.separation)
-    if out.shape[0] < count:  # a field too small for the separation: repeat the best
-        fill = np.repeat(xy[order[:1]], count - out.shape[0], axis=0)
-        out = np.concatenate((out, fill))
+    out: np.ndarray = _thin(xy, order, count, params.separation)
     return out
 
 
@@ -212,10 +229,7 @@ def defence_targets(
     cover[:, 1] = np.clip(cover[:, 1], -hy, hy)
     q = kicks.q_them
     order = np.lexsort((np.arange(q.size), q, ~usable))  # usable first, their best (lowest Q) first
-    out = _thin(cover, order, count, params.separation)
-    if out.shape[0] < count:
-        ball_cover = np.array([[b.x, b.y]]) + params.cover_fraction * (goal - np.array([b.x, b.y]))
-        out = np.concatenate((out, np.repeat(ball_cover, count - out.shape[0], axis=0)))
+    out: np.ndarray = _thin(cover, order, count, params.separation)
     return out
 
 
@@ -223,12 +237,19 @@ def assignment_cost(
     robots_xy: np.ndarray, speeds: np.ndarray, targets: np.ndarray, previous: np.ndarray,
     params: CoordinationParams,
 ) -> np.ndarray:
-    """Cost (n robots x m targets): seconds to walk there, minus ``hold_bonus`` for a target
-    within ``hold_radius`` of the robot's previous one (``previous`` (n, 2), NaN: none)."""
+    """Cost (n robots x m targets): seconds to walk there, minus ``hold_bonus`` for the target
+    nearest the robot's previous one if within ``hold_radius`` of it (its slot continued;
+    ``previous`` (n, 2), NaN: none; ties: the first target)."""
     d = np.hypot(robots_xy[:, None, 0] - targets[None, :, 0], robots_xy[:, None, 1] - targets[None, :, 1])
     cost: np.ndarray = d / speeds[:, None]
+    if targets.shape[0] == 0:
+        return cost
     held = np.hypot(previous[:, None, 0] - targets[None, :, 0], previous[:, None, 1] - targets[None, :, 1])
-    cost -= params.hold_bonus * (held <= params.hold_radius)  # NaN compares False: no bonus
+    rows = np.flatnonzero(~np.isnan(previous[:, 0]))
+    if rows.size:
+        j = np.argmin(held[rows], axis=1)
+        close = held[rows, j] <= params.hold_radius
+        cost[rows[close], j[close]] -= params.hold_bonus
     return cost
 
 
@@ -254,7 +275,7 @@ def coordinate(
     speeds: np.ndarray,
     opp_xy: np.ndarray,
     previous: Assignment | None = None,
-    params: CoordinationParams = CoordinationParams(),
+    params: CoordinationParams = DEFAULT_PARAMS,
 ) -> Assignment:
     """The team's assignment of its positioning robots ``ids`` (at ``robots_xy``, walking at
     ``speeds``) to attack and defence targets (module doc); ``previous``: the last one."""

@@ -30,7 +30,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from soccermdp.domain.config import FieldSpec, Preset
-from soccermdp.domain.coordination import Assignment, CoordinationParams, coordinate
+from soccermdp.domain.coordination import DEFAULT_PARAMS, Assignment, CoordinationParams, coordinate
 from soccermdp.domain.decision import Decision, DecisionMaker
 from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point, Pose
@@ -204,7 +204,7 @@ class CoordinatedPositioning:
     hysteresis.  With one positioning robot it is the paper's eq. 19 (:class:`Eq19Positioning`).
     """
 
-    params: CoordinationParams = CoordinationParams()
+    params: CoordinationParams = DEFAULT_PARAMS
 
     def act(
         self, brain: MdpBrain, perception: Perception, d: Decision, best: KickCandidate,
