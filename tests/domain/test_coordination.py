@@ -232,16 +232,18 @@ def test_targets_are_apart_in_the_field_and_attack_ones_are_local_maxima_first(s
     assert all(g >= PARAMS.separation - 1e-12 for g in gaps)
     b = d.kicks.ball
     assert (np.hypot(att[:, 0] - b.x, att[:, 1] - b.y) >= PARAMS.ball_clearance - 1e-12).all()
-    # the best attack target is the best local maximum of the map away from the ball
+    # the first attack target is the best local maximum of the map away from the ball, when
+    # one is within the tolerance of the best cell there
     g = d.value.grid
     s = attack_map(d.value, d.situation.opp_xy, PARAMS.receive_slack)
-    peaks = local_maxima(s)
     cx, cy = np.meshgrid(g.xs, g.ys, indexing="ij")
     inside = (np.abs(cx) <= HX - PARAMS.margin) & (np.abs(cy) <= HY - PARAMS.margin)
-    ok = peaks & (np.hypot(cx - b.x, cy - b.y) >= PARAMS.ball_clearance) & inside
+    ok = (np.hypot(cx - b.x, cy - b.y) >= PARAMS.ball_clearance) & inside
     if ok.any():
-        i, j = (int(v) for v in np.argwhere(ok & (s == s[ok].max()))[0])
-        assert (att[0, 0], att[0, 1]) == (g.xs[i], g.ys[j])
+        good = local_maxima(s) & ok & (s >= s[ok].max() - PARAMS.tolerance)
+        if good.any():
+            i, j = (int(v) for v in np.argwhere(good & (s == s[good].max()))[0])
+            assert (att[0, 0], att[0, 1]) == (g.xs[i], g.ys[j])
 
 
 def test_local_maxima_brute_force() -> None:
@@ -292,3 +294,19 @@ def test_with_one_positioning_robot_the_team_decides_as_mdp_aligned(scene) -> No
             assert ca == cb
             assert (aa.role, aa.positioning_target, aa.mode, aa.chosen_kick, aa.opponent_kick) == (
                 ab.role, ab.positioning_target, ab.mode, ab.chosen_kick, ab.opponent_kick)
+
+
+@settings(max_examples=25, deadline=None)
+@given(scenes, st.lists(st.tuples(st.floats(-0.01, 0.01), st.floats(-0.01, 0.01)), min_size=13, max_size=13))
+def test_a_cycle_later_under_small_noise_every_robot_keeps_its_slot(scene, noise) -> None:  # type: ignore[no-untyped-def]
+    """The whole pipeline: targets held while nearly as good, the bonus, the smoothed count."""
+    ball, own, opp = scene
+    d1 = decide(_situation(ball, own, opp))
+    moved = [(x + dx, y + dy) for (x, y), (dx, dy) in zip([ball, *own, *opp], noise, strict=True)]
+    d2 = decide(_situation(moved[0], moved[1:7], moved[7:]))
+    assume({r.id for r in d1.roles.positioning} == {r.id for r in d2.roles.positioning})
+    first = _coordinate(d1)
+    second = _coordinate(d2, previous=first)
+    assert second.n_attack == first.n_attack
+    assert second.kinds == first.kinds
+    assert np.hypot(*(second.targets - first.targets).T).max() <= PARAMS.hold_radius

@@ -27,6 +27,13 @@ of it, so each can be checked on a few hand-made lines:
   s of PLAYING.
 - **kicker count** (:func:`kicker_counts`): at every decision instant in PLAYING, how
   many robots of a team say role ``K``.
+- **role stability** (:func:`role_stability`, issue 14): between consecutive decisions of a
+  field player in PLAYING, changes of its role (K <-> P), slot switches (its positioning
+  target jumps more than ``SLOT_JUMP``) and changes of its positioning mode.
+- **team shape** (:func:`team_shape`, issue 14): per PLAYING frame, the field players' mean
+  distance to their nearest teammate field player (spacing), the share of the field within
+  ``COVER_RADIUS`` of one of them (coverage), and where they stood (a histogram in the
+  team's attacking frame, +x towards the goal it attacks).
 """
 
 from __future__ import annotations
@@ -52,6 +59,18 @@ SHOT_REACH = 1.25
 AFTER_STRIKE = 0.5
 #: Touches from frames (old logs): a robot this much (m) beyond body contact still touches.
 TOUCH_SLACK = 0.03
+#: A positioning robot switches slot when its target moves more than this (m) from one
+#: decision to the next (eq. 19's targets move inside the reach disk; a coordinated robot's
+#: jump when it changes slot; the coordination's hold radius).
+SLOT_JUMP = 0.75
+#: Two decisions of one robot further apart than this (s) are not consecutive.
+DECISION_GAP = 0.5
+#: Coverage: a point of the field is covered when a field player stands within this (m) ...
+COVER_RADIUS = 1.5
+#: ... measured on a lattice of this spacing (m) over the field.
+COVER_STEP = 0.25
+#: The cells (m) of the field players' position histogram.
+SHAPE_CELL = 0.5
 
 
 # ------------------------------------------------------------------ the record
@@ -88,6 +107,9 @@ class RobotDecision:
     key: RobotKey
     role: str
     kick: tuple[float, float] | None = None
+    #: The positioning target and mode (world frame), if the brain gave them.
+    target: tuple[float, float] | None = None
+    mode: str | None = None
 
 
 @dataclass(frozen=True)
@@ -487,6 +509,157 @@ def kicker_counts(record: MatchRecord) -> dict[Side, KickerCount]:
     return {s: KickerCount(*c) for s, c in counts.items()}
 
 
+@dataclass(frozen=True)
+class RoleStability:
+    """How often a team's field players changed role, slot and mode (PLAYING only).
+
+    ``seconds``: field-player seconds between consecutive decisions (the denominators);
+    ``pairs``: how many consecutive pairs; ``positioning_pairs``: pairs positioning in both.
+    """
+
+    seconds: float = 0.0
+    pairs: int = 0
+    role_changes: int = 0
+    positioning_pairs: int = 0
+    slot_switches: int = 0
+    mode_changes: int = 0
+
+    def __add__(self, o: RoleStability) -> RoleStability:
+        return RoleStability(
+            self.seconds + o.seconds, self.pairs + o.pairs, self.role_changes + o.role_changes,
+            self.positioning_pairs + o.positioning_pairs, self.slot_switches + o.slot_switches,
+            self.mode_changes + o.mode_changes,
+        )
+
+    def per_minute(self, n: int) -> float:
+        """``n`` per field-player minute (NaN without time)."""
+        return 60.0 * n / self.seconds if self.seconds > 0.0 else math.nan
+
+
+def _playing_at(record: MatchRecord) -> list[bool]:
+    """For every decision instant: whether the frame in force then is in PLAYING."""
+    out = []
+    fi = 0
+    frames = record.frames
+    for d in record.decisions:
+        while fi + 1 < len(frames) and frames[fi + 1].t <= d.t + 1e-9:
+            fi += 1
+        out.append(bool(frames) and frames[fi].t <= d.t + 1e-9 and frames[fi].phase is GamePhase.PLAYING)
+    return out
+
+
+def role_stability(record: MatchRecord, jump: float = SLOT_JUMP) -> dict[Side, RoleStability]:
+    """Per team, role changes, slot switches and mode changes of its field players (K or P)
+    between consecutive decisions in PLAYING (at most ``DECISION_GAP`` s apart)."""
+    acc = {s: [0.0, 0, 0, 0, 0, 0] for s in Side}
+    last: dict[RobotKey, tuple[float, RobotDecision]] = {}
+    for d, playing in zip(record.decisions, _playing_at(record), strict=True):
+        if not playing:
+            last.clear()
+            continue
+        for r in d.robots:
+            if r.role not in ("K", "P"):
+                last.pop(r.key, None)
+                continue
+            prev = last.get(r.key)
+            last[r.key] = (d.t, r)
+            if prev is None or d.t - prev[0] > DECISION_GAP:
+                continue
+            a, p = acc[r.key.side], prev[1]
+            a[0] += d.t - prev[0]
+            a[1] += 1
+            a[2] += p.role != r.role
+            if p.role == "P" and r.role == "P":
+                a[3] += 1
+                if p.target is not None and r.target is not None:
+                    a[4] += math.dist(p.target, r.target) > jump
+                a[5] += p.mode != r.mode
+    return {s: RoleStability(float(v[0]), *(int(x) for x in v[1:])) for s, v in acc.items()}
+
+
+@dataclass(frozen=True, eq=False)
+class TeamShape:
+    """Spacing and coverage of a team's field players, summed over PLAYING frames.
+
+    ``occupancy[i, j]``: field-player frames in cell (i, j) of ``SHAPE_CELL`` m, in the
+    team's attacking frame (+x towards the goal it attacks).
+    """
+
+    frames: int = 0
+    spacing_sum: float = 0.0
+    coverage_sum: float = 0.0
+    occupancy: tuple[tuple[int, ...], ...] = ()
+
+    @property
+    def spacing(self) -> float:
+        """Mean distance (m) of a field player to its nearest teammate field player."""
+        return self.spacing_sum / self.frames if self.frames else math.nan
+
+    @property
+    def coverage(self) -> float:
+        """Mean share of the field within ``COVER_RADIUS`` of a field player."""
+        return self.coverage_sum / self.frames if self.frames else math.nan
+
+    def __add__(self, o: TeamShape) -> TeamShape:
+        if not self.occupancy:
+            occ = o.occupancy
+        elif not o.occupancy:
+            occ = self.occupancy
+        else:
+            occ = tuple(tuple(a + b for a, b in zip(r, q, strict=True)) for r, q in zip(
+                self.occupancy, o.occupancy, strict=True))
+        return TeamShape(self.frames + o.frames, self.spacing_sum + o.spacing_sum,
+                         self.coverage_sum + o.coverage_sum, occ)
+
+
+def team_shape(record: MatchRecord, radius: float = COVER_RADIUS, step: float = COVER_STEP) -> dict[Side, TeamShape]:
+    """Per team: spacing, coverage and occupancy of its field players (not goalie, not
+    penalised, as their brains say; else not number 1) over the PLAYING frames."""
+    import numpy as np
+
+    f = record.field
+    hx, hy = f.half_length, f.half_width
+    lx = np.arange(-hx + 0.5 * step, hx, step)
+    ly = np.arange(-hy + 0.5 * step, hy, step)
+    lattice = np.stack(np.meshgrid(lx, ly, indexing="ij"), axis=-1).reshape(-1, 2)
+    nx, ny = max(1, round(f.length / SHAPE_CELL)), max(1, round(f.width / SHAPE_CELL))
+    occ = {s: np.zeros((nx, ny), dtype=np.int64) for s in Side}
+    sums = {s: [0, 0.0, 0.0] for s in Side}
+    r2 = radius * radius
+    for fr in record.frames:
+        if fr.phase is not GamePhase.PLAYING:
+            continue
+        for side in Side:
+            pts = []
+            for idx, key in enumerate(record.robots):
+                if key.side is not side or idx >= len(fr.robots):
+                    continue
+                role = role_at(record, key, fr.t)
+                if role == "X" or (role == "G" if role is not None else key.number == GOALIE_NUMBER):
+                    continue
+                pts.append(fr.robots[idx])
+            if len(pts) < 2:
+                continue
+            xy = np.array(pts, dtype=np.float64)
+            if not attacks_positive_x(side, fr.half):
+                xy = -xy
+            d = np.hypot(xy[:, None, 0] - xy[None, :, 0], xy[:, None, 1] - xy[None, :, 1])
+            np.fill_diagonal(d, np.inf)
+            c = (lattice[:, None, 0] - xy[None, :, 0]) ** 2 + (lattice[:, None, 1] - xy[None, :, 1]) ** 2
+            acc = sums[side]
+            acc[0] += 1
+            acc[1] += float(d.min(axis=1).mean())
+            acc[2] += float((c.min(axis=1) <= r2).mean())
+            i = np.clip(((xy[:, 0] + hx) / f.length * nx).astype(np.int64), 0, nx - 1)
+            j = np.clip(((xy[:, 1] + hy) / f.width * ny).astype(np.int64), 0, ny - 1)
+            np.add.at(occ[side], (i, j), 1)
+    return {
+        s: TeamShape(int(sums[s][0]), float(sums[s][1]), float(sums[s][2]),
+                     tuple(tuple(int(v) for v in row) for row in occ[s]))
+        for s in Side
+    }
+
+
 # ------------------------------------------------------------------ one match, per team
 
 
@@ -503,6 +676,8 @@ class TeamReport:
     conceded_flags: dict[str, int] = field(default_factory=dict)
     still: int = 0
     kickers: KickerCount = KickerCount()
+    stability: RoleStability = RoleStability()
+    shape: TeamShape = TeamShape()
 
     def __add__(self, other: TeamReport) -> TeamReport:
         def add(a: dict[str, int], b: dict[str, int]) -> dict[str, int]:
@@ -522,6 +697,8 @@ class TeamReport:
                 self.kickers.one + other.kickers.one,
                 self.kickers.several + other.kickers.several,
             ),
+            self.stability + other.stability,
+            self.shape + other.shape,
         )
 
 
@@ -538,6 +715,8 @@ def analyse(record: MatchRecord) -> dict[Side, TeamReport]:
     goals = goal_causes(record)
     still = still_spells(record)
     kickers = kicker_counts(record)
+    stability = role_stability(record)
+    shape = team_shape(record)
     out = {}
     for side in Side:
         mine = [o for s, o in all_shots if s.contact.key.side is side]
@@ -559,6 +738,8 @@ def analyse(record: MatchRecord) -> dict[Side, TeamReport]:
             flags,
             sum(1 for s in still if s.key.side is side),
             kickers[side],
+            stability[side],
+            shape[side],
         )
     return out
 

@@ -22,8 +22,10 @@ reachable subspace"):
 
 Each kind is thinned so that two targets are ``separation`` m apart at least.  How many of
 each: ``round(p_now n)`` attack targets for ``n`` robots, eq. 19's balance of the two
-outcomes by p_now (the probability our team kicks next), kept while ``p_now n`` stays within
-``0.5 + count_margin`` of the count already held.  The robots are assigned to the targets by
+outcomes by p_now (the probability our team kicks next), with p_now smoothed over the cycles
+(``smoothing``) and the count kept while ``p_now n`` stays within ``0.5 + count_margin`` of
+the count already held.  Targets are held too: last cycle's target of each kind stays (moved
+to the nearest candidate) while it is within ``tolerance`` of the best.  The robots are assigned to the targets by
 :func:`scipy.optimize.linear_sum_assignment` on time to reach, minus ``hold_bonus`` seconds
 for a target within ``hold_radius`` of the robot's previous one (hysteresis: each robot keeps
 the team's last assignment in its own brain; noise then does not swap slots every cycle).
@@ -63,19 +65,27 @@ class CoordinationParams:
     cover_fraction: float = 0.35
     #: Targets are kept this far (m) inside the touch lines and goal lines.
     margin: float = 0.3
+    #: A target stays while it is within this of the best target's value (attack: the map's
+    #: value; defence: the Q of the kick it covers) ...
+    tolerance: float = 0.2
     #: A target within this (m) of a robot's previous target continues its slot ...
     hold_radius: float = 0.75
     #: ... and costs this many seconds less (hysteresis).
     hold_bonus: float = 3.0
-    #: The attack count changes only when p_now n leaves the held count by 0.5 + this.
-    count_margin: float = 0.25
+    #: The attack count changes only when p_now n leaves the held count by 0.5 + this ...
+    count_margin: float = 0.5
+    #: ... with p_now smoothed over the cycles: each new p_now enters with this weight
+    #: (1: no smoothing); a contested ball's p_now swings by 0.5 from one cycle to the next.
+    smoothing: float = 0.2
 
     def __post_init__(self) -> None:
-        for key in ("separation", "ball_clearance", "receive_slack", "margin", "hold_radius",
+        for key in ("separation", "ball_clearance", "receive_slack", "margin", "tolerance", "hold_radius",
                     "hold_bonus", "count_margin"):
             v = getattr(self, key)
             if not math.isfinite(v) or v < 0.0:
                 raise InputError(key, f"must be a finite number >= 0, got {v!r}")
+        if not 0.0 < self.smoothing <= 1.0:
+            raise InputError("smoothing", f"must lie in (0, 1], got {self.smoothing!r}")
         if not 0.0 <= self.cover_fraction <= 1.0:
             raise InputError("cover_fraction", f"must lie in [0, 1], got {self.cover_fraction!r}")
 
@@ -89,13 +99,14 @@ class Assignment:
     """Which positioning robot goes where: ``targets[k]`` (x, y) and ``kinds[k]`` for ``ids[k]``.
 
     ``ids`` ascending.  ``n_attack``: how many attack targets the split chose (the count the
-    next cycle's hysteresis holds).
+    next cycle's hysteresis holds); ``p_now``: the smoothed p_now it was chosen by.
     """
 
     ids: tuple[int, ...]
     targets: np.ndarray
     kinds: tuple[str, ...]
     n_attack: int
+    p_now: float = math.nan
 
     def slot(self, robot: int) -> tuple[Point, str] | None:
         """The target and kind of ``robot``; None when it has no slot."""
@@ -132,18 +143,36 @@ def _far(pts: np.ndarray, k: int, sep: float) -> np.ndarray:
     return out
 
 
-def _thin(points: np.ndarray, order: np.ndarray, count: int, separation: float) -> np.ndarray:
+def _thin(
+    points: np.ndarray, order: np.ndarray, count: int, separation: float,
+    keep: np.ndarray | None = None, good: np.ndarray | None = None, hold: float = 0.0,
+) -> np.ndarray:
     """The first ``count`` of ``points`` in ``order`` that lie ``separation`` from every earlier pick.
 
     Greedy: one vectorised suppression per pick (``count`` steps, not one per point).  When
     fewer than ``count`` are that far apart, the rest come at half the separation, then at
     any distance > 0 (distinct points), then repeated, so every robot still gets a target.
+
+    Hysteresis: for each row of ``keep`` first (last cycle's targets of this kind, in robot
+    order), the nearest point within ``hold`` of it among the ``good`` ones (a mask over
+    ``points``: still nearly as good as the best) is taken before the greedy picks.
     """
     pts = points[order]
     if pts.shape[0] == 0:
         return np.empty((0, 2))
     picked: list[int] = []
+    if keep is not None and keep.shape[0] and good is not None:
+        ok = good[order].copy()
+        for row in keep[:count]:
+            d = np.hypot(pts[:, 0] - row[0], pts[:, 1] - row[1])
+            d[~ok] = np.inf
+            k = int(np.argmin(d))
+            if d[k] <= hold:
+                picked.append(k)
+                ok &= _far(pts, k, separation)
     for sep in (separation, 0.5 * separation, 0.0):
+        if len(picked) >= count:
+            break
         alive = np.ones(pts.shape[0], dtype=bool)
         for k in picked:
             alive &= _far(pts, k, sep)
@@ -154,8 +183,6 @@ def _thin(points: np.ndarray, order: np.ndarray, count: int, separation: float) 
             k = int(left[0])
             picked.append(k)
             alive &= _far(pts, k, sep)
-        if len(picked) == count:
-            break
     while len(picked) < count:
         picked.append(picked[0])
     out: np.ndarray = pts[np.array(picked, dtype=np.int64)]
@@ -186,10 +213,12 @@ def local_maxima(s: np.ndarray) -> np.ndarray:
 
 def attack_targets(
     field: FieldSpec, value: BallControlValue, ball: Point, opp_xy: np.ndarray, count: int,
-    params: CoordinationParams,
+    params: CoordinationParams, keep: np.ndarray | None = None,
 ) -> np.ndarray:
-    """``count`` attack targets (k, 2), best first: local maxima of :func:`attack_map` first,
-    then the best other cells, ``separation`` apart, none within ``ball_clearance`` of the ball."""
+    """``count`` attack targets (k, 2), best first: the local maxima of :func:`attack_map`
+    within ``tolerance`` of its best first, then the best other cells, ``separation`` apart,
+    none within ``ball_clearance`` of the ball; ``keep``: last cycle's attack targets, held
+    while a cell near them stays within ``tolerance`` of the best (:func:`_thin`)."""
     if count <= 0:
         return np.empty((0, 2))
     g = value.grid
@@ -203,17 +232,21 @@ def attack_targets(
     ok = far & inside
     if not ok.any():
         ok = np.ones_like(ok)
-    # order: local maxima first, each group by score descending, ties by cell index
-    order = np.lexsort((np.arange(flat.size), -flat, ~maxima))
+    good = ok & (flat >= flat[ok].max() - params.tolerance)
+    # order: the good local maxima first, then the rest, each by score descending, ties by cell index
+    order = np.lexsort((np.arange(flat.size), -flat, ~(maxima & good)))
     order = order[ok[order]]
-    out: np.ndarray = _thin(xy, order, count, params.separation)
+    out: np.ndarray = _thin(xy, order, count, params.separation, keep, good, params.hold_radius)
     return out
 
 
 def defence_targets(
-    field: FieldSpec, kicks: KickEvaluation, count: int, params: CoordinationParams
+    field: FieldSpec, kicks: KickEvaluation, count: int, params: CoordinationParams,
+    keep: np.ndarray | None = None,
 ) -> np.ndarray:
-    """``count`` defence targets (k, 2): cover points of the opponents' kicks, their best first."""
+    """``count`` defence targets (k, 2): cover points of the opponents' kicks, their best first,
+    none within ``ball_clearance`` of the ball; ``keep``: last cycle's defence targets, held
+    while a cover point near them covers a kick within ``tolerance`` of their best."""
     if count <= 0:
         return np.empty((0, 2))
     b = kicks.ball
@@ -227,9 +260,14 @@ def defence_targets(
     hx, hy = field.half_length - params.margin, field.half_width - params.margin
     cover[:, 0] = np.clip(cover[:, 0], -hx, hx)
     cover[:, 1] = np.clip(cover[:, 1], -hy, hy)
+    far = np.hypot(cover[:, 0] - b.x, cover[:, 1] - b.y) >= params.ball_clearance
     q = kicks.q_them
-    order = np.lexsort((np.arange(q.size), q, ~usable))  # usable first, their best (lowest Q) first
-    out: np.ndarray = _thin(cover, order, count, params.separation)
+    first = usable & far
+    if not first.any():
+        first = usable if usable.any() else np.ones_like(usable)
+    good = first & (q <= q[first].min() + params.tolerance)
+    order = np.lexsort((np.arange(q.size), q, ~first))  # usable first, their best (lowest Q) first
+    out: np.ndarray = _thin(cover, order, count, params.separation, keep, good, params.hold_radius)
     return out
 
 
@@ -285,19 +323,27 @@ def coordinate(
     xy = np.asarray(robots_xy, dtype=np.float64)[order]
     sp = np.asarray(speeds, dtype=np.float64)[order]
     held = None if previous is None or len(previous.ids) != n else previous.n_attack
-    n_att = attack_split(p_now, n, held, params.count_margin)
+    p_smooth = p_now
+    if previous is not None and math.isfinite(previous.p_now):
+        p_smooth = previous.p_now + params.smoothing * (p_now - previous.p_now)
+    n_att = attack_split(p_smooth, n, held, params.count_margin)
+    keep_att = keep_def = None
+    if previous is not None:
+        kinds_prev = np.array(previous.kinds)
+        keep_att = previous.targets[kinds_prev == ATTACK]
+        keep_def = previous.targets[kinds_prev == DEFEND]
     targets = np.concatenate((
-        attack_targets(field, value, kicks.ball, opp_xy, n_att, params),
-        defence_targets(field, kicks, n - n_att, params),
+        attack_targets(field, value, kicks.ball, opp_xy, n_att, params, keep_att),
+        defence_targets(field, kicks, n - n_att, params, keep_def),
     ))
     kinds = (ATTACK,) * n_att + (DEFEND,) * (n - n_att)
     prev = np.full((n, 2), np.nan)
     if previous is not None:
         for k, r in enumerate(sorted_ids):
-            p = previous.previous_of(r)
-            if p is not None:
-                prev[k] = p
+            at = previous.previous_of(r)
+            if at is not None:
+                prev[k] = at
     cols = solve_assignment(assignment_cost(xy, sp, targets, prev, params))
     out = targets[cols]
     out.setflags(write=False)
-    return Assignment(sorted_ids, out, tuple(kinds[c] for c in cols), n_att)
+    return Assignment(sorted_ids, out, tuple(kinds[c] for c in cols), n_att, p_smooth)

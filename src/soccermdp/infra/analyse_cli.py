@@ -133,11 +133,15 @@ def _decisions(d: dict[str, Any]) -> an.DecisionInstant:
     for r in d["robots"]:
         s, n = r["robot"]
         kick = r.get("kick")
+        target = r.get("target")
+        mode = r.get("mode")
         out.append(
             an.RobotDecision(
                 RobotKey(Side(s), int(n)),
                 str(r.get("role", "")),
                 None if kick is None else (float(kick[0]), float(kick[1])),
+                None if target is None else (float(target[0]), float(target[1])),
+                None if mode is None else str(mode),
             )
         )
     return an.DecisionInstant(float(d["t"]), tuple(out))
@@ -157,6 +161,20 @@ def team_json(r: an.TeamReport) -> dict[str, Any]:
         "conceded_flags": dict(r.conceded_flags),
         "still_spells": r.still,
         "kicker_instants": {"none": k.none, "one": k.one, "several": k.several},
+        "stability": {
+            "seconds": r.stability.seconds,
+            "pairs": r.stability.pairs,
+            "role_changes": r.stability.role_changes,
+            "positioning_pairs": r.stability.positioning_pairs,
+            "slot_switches": r.stability.slot_switches,
+            "mode_changes": r.stability.mode_changes,
+        },
+        "shape": {
+            "frames": r.shape.frames,
+            "spacing": None if r.shape.frames == 0 else r.shape.spacing,
+            "coverage": None if r.shape.frames == 0 else r.shape.coverage,
+            "occupancy": [list(row) for row in r.shape.occupancy],
+        },
     }
 
 
@@ -172,6 +190,8 @@ def report_json(teams: dict[str, an.TeamReport], n_logs: int, n_from_frames: int
             "still_distance": an.STILL_DISTANCE,
             "still_time": an.STILL_TIME,
             "shot_reach": an.SHOT_REACH,
+            "slot_jump": an.SLOT_JUMP,
+            "cover_radius": an.COVER_RADIUS,
         },
         "teams": {name: team_json(r) for name, r in teams.items()},
     }
@@ -206,4 +226,16 @@ def report_text(teams: dict[str, an.TeamReport]) -> str:
             f"  kicker: none {_share(k.none, k.instants)}, several {_share(k.several, k.instants)}"
             f" of {k.instants} decision instants"
         )
+        st = r.stability
+        lines.append(
+            f"  per field-player minute: role changes {st.per_minute(st.role_changes):.2f},"
+            f" slot switches (target jumps > {an.SLOT_JUMP:g} m) {st.per_minute(st.slot_switches):.2f},"
+            f" mode changes {st.per_minute(st.mode_changes):.2f} ({st.seconds / 60.0:.1f} min)"
+        )
+        sh = r.shape
+        if sh.frames:
+            lines.append(
+                f"  spacing {sh.spacing:.2f} m (nearest teammate), coverage {100.0 * sh.coverage:.1f} %"
+                f" of the field within {an.COVER_RADIUS:g} m, over {sh.frames} frames"
+            )
     return "\n".join(lines) + "\n"
