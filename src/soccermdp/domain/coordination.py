@@ -55,8 +55,8 @@ DEFEND = "defend"
 class CoordinationParams:
     """How the coordinated positioning chooses its targets and holds its slots."""
 
-    #: Two targets of one kind are at least this far apart (m).
-    separation: float = 1.0
+    #: Two targets are at least this far apart (m), while the field leaves room.
+    separation: float = 1.5
     #: No attack target within this of the ball (m): that is the kicker's space.
     ball_clearance: float = 1.0
     #: An attack target is valued as a ball received by one of ours this far (m) from it.
@@ -146,6 +146,7 @@ def _far(pts: np.ndarray, k: int, sep: float) -> np.ndarray:
 def _thin(
     points: np.ndarray, order: np.ndarray, count: int, separation: float,
     keep: np.ndarray | None = None, good: np.ndarray | None = None, hold: float = 0.0,
+    avoid: np.ndarray | None = None,
 ) -> np.ndarray:
     """The first ``count`` of ``points`` in ``order`` that lie ``separation`` from every earlier pick.
 
@@ -156,13 +157,21 @@ def _thin(
     Hysteresis: for each row of ``keep`` first (last cycle's targets of this kind, in robot
     order), the nearest point within ``hold`` of it among the ``good`` ones (a mask over
     ``points``: still nearly as good as the best) is taken before the greedy picks.
+    ``avoid``: points already taken (the other kind's targets), kept ``separation`` from
+    while that leaves any point.
     """
     pts = points[order]
     if pts.shape[0] == 0:
         return np.empty((0, 2))
+    free = np.ones(pts.shape[0], dtype=bool)
+    if avoid is not None:
+        for row in avoid:
+            free &= np.hypot(pts[:, 0] - row[0], pts[:, 1] - row[1]) >= separation
+        if not free.any():
+            free[:] = True
     picked: list[int] = []
     if keep is not None and keep.shape[0] and good is not None:
-        ok = good[order].copy()
+        ok = good[order] & free
         for row in keep[:count]:
             d = np.hypot(pts[:, 0] - row[0], pts[:, 1] - row[1])
             d[~ok] = np.inf
@@ -173,7 +182,7 @@ def _thin(
     for sep in (separation, 0.5 * separation, 0.0):
         if len(picked) >= count:
             break
-        alive = np.ones(pts.shape[0], dtype=bool)
+        alive = free.copy() if sep == separation else np.ones(pts.shape[0], dtype=bool)
         for k in picked:
             alive &= _far(pts, k, sep)
         while len(picked) < count:
@@ -242,7 +251,7 @@ def attack_targets(
 
 def defence_targets(
     field: FieldSpec, kicks: KickEvaluation, count: int, params: CoordinationParams,
-    keep: np.ndarray | None = None,
+    keep: np.ndarray | None = None, avoid: np.ndarray | None = None,
 ) -> np.ndarray:
     """``count`` defence targets (k, 2): cover points of the opponents' kicks, their best first,
     none within ``ball_clearance`` of the ball; ``keep``: last cycle's defence targets, held
@@ -267,7 +276,7 @@ def defence_targets(
         first = usable if usable.any() else np.ones_like(usable)
     good = first & (q <= q[first].min() + params.tolerance)
     order = np.lexsort((np.arange(q.size), q, ~first))  # usable first, their best (lowest Q) first
-    out: np.ndarray = _thin(cover, order, count, params.separation, keep, good, params.hold_radius)
+    out: np.ndarray = _thin(cover, order, count, params.separation, keep, good, params.hold_radius, avoid)
     return out
 
 
@@ -332,10 +341,8 @@ def coordinate(
         kinds_prev = np.array(previous.kinds)
         keep_att = previous.targets[kinds_prev == ATTACK]
         keep_def = previous.targets[kinds_prev == DEFEND]
-    targets = np.concatenate((
-        attack_targets(field, value, kicks.ball, opp_xy, n_att, params, keep_att),
-        defence_targets(field, kicks, n - n_att, params, keep_def),
-    ))
+    att = attack_targets(field, value, kicks.ball, opp_xy, n_att, params, keep_att)
+    targets = np.concatenate((att, defence_targets(field, kicks, n - n_att, params, keep_def, att)))
     kinds = (ATTACK,) * n_att + (DEFEND,) * (n - n_att)
     prev = np.full((n, 2), np.nan)
     if previous is not None:
