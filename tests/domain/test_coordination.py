@@ -115,10 +115,8 @@ def test_the_team_assignment_is_the_brute_force_optimum_of_time_to_reach(scene) 
     team = sorted(d.roles.positioning, key=lambda r: r.id)
     assert a.ids == tuple(r.id for r in team)
     assert a.kinds.count(ATTACK) == a.n_attack == attack_split(d.p_now, len(team), None, PARAMS.count_margin)
-    targets = np.concatenate((
-        attack_targets(SPL.field, d.value, d.kicks.ball, d.situation.opp_xy, a.n_attack, PARAMS),
-        defence_targets(SPL.field, d.kicks, len(team) - a.n_attack, PARAMS),
-    ))
+    att = attack_targets(SPL.field, d.value, d.kicks.ball, d.situation.opp_xy, a.n_attack, PARAMS)
+    targets = np.concatenate((att, defence_targets(SPL.field, d.kicks, len(team) - a.n_attack, PARAMS, None, att)))
     cost = _plain_cost([(r.pose.x, r.pose.y) for r in team], SPL.robot_speed, targets, [None] * len(team))
     best, _ = brute_force(cost)
     got = sum(cost[i, j] for i, j in enumerate(

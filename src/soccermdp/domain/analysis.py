@@ -612,7 +612,9 @@ class TeamShape:
                          self.coverage_sum + o.coverage_sum, occ)
 
 
-def team_shape(record: MatchRecord, radius: float = COVER_RADIUS, step: float = COVER_STEP) -> dict[Side, TeamShape]:
+def team_shape(
+    record: MatchRecord, radius: float = COVER_RADIUS, step: float = COVER_STEP
+) -> dict[Side, TeamShape]:
     """Per team: spacing, coverage and occupancy of its field players (not goalie, not
     penalised, as their brains say; else not number 1) over the PLAYING frames."""
     import numpy as np

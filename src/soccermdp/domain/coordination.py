@@ -20,15 +20,17 @@ reachable subspace"):
   kicks, best first, the point ``cover_fraction`` of the way from its target (from the ball,
   for a shot) to the centre of our goal.
 
-Each kind is thinned so that two targets are ``separation`` m apart at least.  How many of
-each: ``round(p_now n)`` attack targets for ``n`` robots, eq. 19's balance of the two
-outcomes by p_now (the probability our team kicks next), with p_now smoothed over the cycles
-(``smoothing``) and the count kept while ``p_now n`` stays within ``0.5 + count_margin`` of
-the count already held.  Targets are held too: last cycle's target of each kind stays (moved
-to the nearest candidate) while it is within ``tolerance`` of the best.  The robots are assigned to the targets by
-:func:`scipy.optimize.linear_sum_assignment` on time to reach, minus ``hold_bonus`` seconds
-for a target within ``hold_radius`` of the robot's previous one (hysteresis: each robot keeps
-the team's last assignment in its own brain; noise then does not swap slots every cycle).
+Targets are thinned so that two are ``separation`` m apart at least (while the field leaves
+room; defence targets keep off the attack ones too).  How many of each: ``round(p_now n)``
+attack targets for ``n`` robots, eq. 19's balance of the two outcomes by p_now (the
+probability our team kicks next), with p_now smoothed over the cycles (``smoothing``) and
+the count kept while ``p_now n`` stays within ``0.5 + count_margin`` of the count already
+held.  Targets are held too: last cycle's target of each kind stays (moved to the nearest
+candidate) while a candidate within ``hold_radius`` of it is within ``tolerance`` of the
+best.  The robots are assigned to the targets by :func:`scipy.optimize.linear_sum_assignment`
+on time to reach, minus ``hold_bonus`` seconds for the target nearest the robot's previous
+one (hysteresis: each robot keeps the team's last assignment in its own brain; noise then
+does not swap slots every cycle).
 
 Pure: no files, no sockets; the caller keeps the previous :class:`Assignment`.
 """
@@ -156,7 +158,8 @@ def _thin(
 
     Hysteresis: for each row of ``keep`` first (last cycle's targets of this kind, in robot
     order), the nearest point within ``hold`` of it among the ``good`` ones (a mask over
-    ``points``: still nearly as good as the best) is taken before the greedy picks.
+    ``points``: still nearly as good as the best) is taken before the greedy picks, apart
+    from the other held ones only by being distinct (they kept the separation when chosen).
     ``avoid``: points already taken (the other kind's targets), kept ``separation`` from
     while that leaves any point.
     """
@@ -171,14 +174,15 @@ def _thin(
             free[:] = True
     picked: list[int] = []
     if keep is not None and keep.shape[0] and good is not None:
-        ok = good[order] & free
+        # last cycle's targets obeyed the separation then: held, they need only be distinct
+        ok = good[order].copy()
         for row in keep[:count]:
             d = np.hypot(pts[:, 0] - row[0], pts[:, 1] - row[1])
             d[~ok] = np.inf
             k = int(np.argmin(d))
             if d[k] <= hold:
                 picked.append(k)
-                ok &= _far(pts, k, separation)
+                ok &= _far(pts, k, 0.0)
     for sep in (separation, 0.5 * separation, 0.0):
         if len(picked) >= count:
             break

@@ -56,6 +56,7 @@ def decide(
     positioning_for: int | None = None,
     model: LearnedModel | None = None,
     ball_velocity: Point | None = None,
+    keep_kicker: tuple[int, float] | None = None,
 ) -> Decision:
     """Solve the ball-control MDP and take every decision of MODEL.md.
 
@@ -64,6 +65,9 @@ def decide(
     is a positioning robot), every other decision unchanged.  ``model``: decide with a
     learned model's probabilities (:mod:`soccermdp.domain.learning.decision`; the ball's
     ``ball_velocity`` enters its p_now); None, the default, is MODEL.md's decision.
+    ``keep_kicker``: (id, margin): the previous cycle's kicker stays kicker while within ``margin``
+    m of the nearest field player (:func:`~soccermdp.domain.roles.assign_roles`; MODEL.md's
+    decision only).
     """
     if model is not None:
         from soccermdp.domain.learning.decision import decide_learned
@@ -83,7 +87,7 @@ def decide(
         z = kicks.ball
         d_own, d_opp = kernels.nearest(own_xy, z.x, z.y), kernels.nearest(opp_xy, z.x, z.y)
     ball = kicks.ball  # clamped onto the field
-    roles = assign_roles(situation.own, ball)
+    roles = assign_roles(situation.own, ball, *(keep_kicker or (None, 0.0)))
     p_now, _ = kernels.split(d_own, d_opp)
     if params.align_time > 0.0 and roles.kicker is not None:  # our kicks as our kicker can take them
         at = roles.kicker.pose.point
@@ -149,12 +153,14 @@ class DecisionMaker:
         self._last: BallControlValue | None = None
 
     def decide(
-        self, situation: Situation, positioning_for: int | None = None, ball_velocity: Point | None = None
+        self, situation: Situation, positioning_for: int | None = None, ball_velocity: Point | None = None,
+        keep_kicker: tuple[int, float] | None = None,
     ) -> Decision:
-        """:func:`decide` (with this maker's model), warm-started from the previous call's value."""
+        """:func:`decide` (with this maker's model), warm-started from the previous call's value;
+        ``keep_kicker``: the kicker's hysteresis (MODEL.md's decision only)."""
         start = self._last if self.warm_start else None
         if self.model is None:
-            d = decide(situation, start, positioning_for)
+            d = decide(situation, start, positioning_for, keep_kicker=keep_kicker)
         elif self.shots:
             from soccermdp.domain.learning.decision import decide_learned
 

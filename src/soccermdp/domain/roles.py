@@ -35,10 +35,14 @@ class Roles:
     positioning: tuple[RobotState, ...]
 
 
-def assign_roles(own: tuple[RobotState, ...], ball: Point) -> Roles:
+def assign_roles(
+    own: tuple[RobotState, ...], ball: Point, keep: int | None = None, margin: float = 0.0
+) -> Roles:
     """The goalie is fixed; the field player nearest the ball kicks (ties: lowest id).
 
-    A team whose only robot on the field is its goalie lets the goalie kick.
+    A team whose only robot on the field is its goalie lets the goalie kick.  ``keep``: the
+    kicker of the previous cycle, which stays kicker while it is within ``margin`` (m) of the
+    nearest field player's distance (hysteresis; the default, None, is MODEL.md's rule).
     """
     by_id: dict[int, Role] = {}
     field_players: list[RobotState] = []
@@ -62,6 +66,11 @@ def assign_roles(own: tuple[RobotState, ...], ball: Point) -> Roles:
         key = (math.hypot(r.pose.x - bx, r.pose.y - by), r.id)
         if key < best:
             kicker, best = r, key
+    if keep is not None and keep != kicker.id:
+        for r in field_players:
+            if r.id == keep and math.hypot(r.pose.x - bx, r.pose.y - by) <= best[0] + margin:
+                kicker = r
+                break
     by_id[kicker.id] = Role.KICKER
     positioning = tuple([r for r in field_players if r is not kicker])
     for r in positioning:

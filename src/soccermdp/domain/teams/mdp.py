@@ -288,9 +288,13 @@ class MdpVariant:
     learned_shots: bool = False
     #: Where the goalie guards: ArcGuard() (the shared skill) or BisectorGuard() (B-Human's).
     goalie: GuardStrategy = ArcGuard()
+    #: With three or more field players on the field: the kicker of this robot's previous
+    #: decision stays kicker while within this (m) of the nearest field player's distance to
+    #: the ball (0: MODEL.md's nearest robot; MODEL.md's decision only, not ``learned``).
+    kicker_margin: float = 0.0
 
     def __post_init__(self) -> None:
-        for key in ("commit_q", "commit_ball"):
+        for key in ("commit_q", "commit_ball", "kicker_margin"):
             v = getattr(self, key)
             if not math.isfinite(v) or v < 0.0:
                 raise InputError(key, f"must be a finite number >= 0, got {v!r}")
@@ -330,6 +334,7 @@ class MdpBrain(TeamBrain):
         self._commit: tuple[int, Point] | None = None  # (kick index, ball when chosen)
         #: The team's last coordinated assignment as this robot computed it (CoordinatedPositioning).
         self.assignment: Assignment | None = None
+        self._kicker: int | None = None  # the kicker of this robot's previous decision
         self.last_decision: Decision | None = None
 
     def play(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
@@ -344,7 +349,12 @@ class MdpBrain(TeamBrain):
         me = perception.me.number
         situation = situation_of(perception, self.preset, ball)
         if self.maker.model is None:
-            d = self.maker.decide(situation, positioning_for=me)
+            hint = None
+            v = self.variant
+            if v.kicker_margin > 0.0 and self._kicker is not None and _field_players(perception) >= 3:
+                hint = (self._kicker, v.kicker_margin)
+            d = self.maker.decide(situation, positioning_for=me, keep_kicker=hint)
+            self._kicker = None if d.roles.kicker is None else d.roles.kicker.id
         else:  # the learned model's p_now races to where the ball will stop
             d = self.maker.decide(situation, me, perception.ball_velocity)
         self.last_decision = d
@@ -399,6 +409,11 @@ class MdpBrain(TeamBrain):
                 return k
         self._commit = (ev.best, ev.ball)
         return ev.best
+
+
+def _field_players(perception: Perception) -> int:
+    """How many of the robot's team (itself included) are field players on the field."""
+    return sum(1 for r in (perception.me, *perception.teammates) if not (r.penalised or is_goalie(r)))
 
 
 _kick_candidate = maker(KickCandidate)

@@ -67,6 +67,10 @@ ALIGN_TIME = 1.5
 INTERCEPT_RADIUS = BodySpec().radius + BALL_RADIUS
 INTERCEPT_SPEED = BodySpec().max_forward
 
+#: ``mdp-coord``'s kicker hysteresis (m): about the realistic profile's position noise of a
+#: robot seen by a teammate, so that noise alone does not hand the kick over.
+KICKER_MARGIN = 0.3
+
 #: The decision parameters of ``mdp-support``, which the session-6 variants build on ...
 SUPPORT: dict[str, float | bool] = {"align_time": ALIGN_TIME, "support_when_flat": True}
 #: ... and of ``mdp-intercept``'s kicks.
@@ -173,7 +177,10 @@ _TEAMS: tuple[TeamSpec, ...] = (
         " talking, to whole-field attack targets (local maxima of the ball's value) and defence"
         " targets (covering the opponents' best kicks), split by p_now, with hysteresis; one"
         " positioning robot: eq. 19 (issue 14; docs/teams.md)",
-        mdp_variant(MdpVariant(positioning=CoordinatedPositioning()), {"align_time": ALIGN_TIME}),
+        mdp_variant(
+            MdpVariant(positioning=CoordinatedPositioning(), kicker_margin=KICKER_MARGIN),
+            {"align_time": ALIGN_TIME},
+        ),
     ),
     TeamSpec(
         "mdp-learned",
