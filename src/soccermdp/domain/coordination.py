@@ -69,7 +69,7 @@ class CoordinationParams:
     margin: float = 0.3
     #: A target stays while it is within this of the best target's value (attack: the map's
     #: value; defence: the Q of the kick it covers) ...
-    tolerance: float = 0.2
+    tolerance: float = 0.35
     #: A target within this (m) of a robot's previous target continues its slot ...
     hold_radius: float = 0.75
     #: ... and costs this many seconds less (hysteresis).
