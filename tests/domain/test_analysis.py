@@ -275,3 +275,53 @@ def test_analyse_sums_per_team_over_matches() -> None:
     assert both["us"].conceded["lost_in_own_half"] == 2
     assert both["them"].shots["goal"] == 2
     assert both["us"].still == 2 * one[H].still
+
+
+# ------------------------------------------------------------------ role stability and team shape (issue 14)
+
+
+def _p(t: float, number: int, role: str, target: tuple[float, float] | None = None,
+       mode: str | None = None) -> an.RobotDecision:
+    return an.RobotDecision(RobotKey(H, number), role, None, target, mode)
+
+
+def test_role_changes_slot_switches_and_mode_changes_between_consecutive_decisions() -> None:
+    frames = [frame(0.1 * k, phase=GamePhase.SET if 10 <= k < 12 else GamePhase.PLAYING) for k in range(30)]
+    decisions = [
+        an.DecisionInstant(0.0, (_p(0.0, 2, "K"), _p(0.0, 3, "P", (0.0, 0.0), "attack"))),
+        an.DecisionInstant(0.1, (_p(0.1, 2, "P", (1.0, 1.0), "defend"), _p(0.1, 3, "K"))),  # two role changes
+        an.DecisionInstant(0.2, (_p(0.2, 2, "P", (1.5, 1.0), "defend"), _p(0.2, 3, "K"))),  # 0.5 m: no switch
+        an.DecisionInstant(0.3, (_p(0.3, 2, "P", (2.5, 1.0), "attack"), _p(0.3, 3, "K"))),  # switch + mode
+        an.DecisionInstant(1.0, (_p(1.0, 2, "P", (0.0, 0.0), "attack"),)),  # SET: the chain breaks
+        an.DecisionInstant(1.3, (_p(1.3, 2, "P", (3.0, 0.0), "attack"),)),  # no previous in PLAYING
+        an.DecisionInstant(2.0, (_p(2.0, 2, "P", (0.0, 0.0), "attack"),)),  # 0.7 s gap: not consecutive
+        an.DecisionInstant(2.1, (_p(2.1, 2, "G"),)),  # not a field player's role: left out
+    ]
+    got = an.role_stability(record([], frames=frames, decisions=decisions))[H]
+    assert got.pairs == 6  # robots 2 and 3, each from 0.0 to 0.1, 0.2 and 0.3
+    assert got.role_changes == 2
+    assert got.positioning_pairs == 2  # robot 2's 0.1 -> 0.2 and 0.2 -> 0.3
+    assert got.slot_switches == 1
+    assert got.mode_changes == 1
+    assert got.seconds == pytest.approx(0.6)
+    assert got.per_minute(got.slot_switches) == pytest.approx(100.0)
+
+
+def test_spacing_and_coverage_of_the_field_players() -> None:
+    # home field players 2 and 3 stand 1 m apart; away's 2 m apart; goalies left out
+    robots = [(-2.8, 0.0), (-1.0, 0.5), (-1.0, -0.5), (2.8, 0.0), (1.0, 1.0), (1.0, -1.0)]
+    frames = [frame(0.1 * k, robots=robots) for k in range(3)]
+    got = an.team_shape(record([], frames=frames), radius=0.5, step=0.25)
+    assert got[H].frames == 3
+    assert got[H].spacing == pytest.approx(1.0)
+    assert got[A].spacing == pytest.approx(2.0)
+    # two disks of radius 0.5 apart: the lattice points within 0.5 m of a player, by brute force
+    pts = [(-3.0 + 0.125 + 0.25 * i, -2.0 + 0.125 + 0.25 * j) for i in range(24) for j in range(16)]
+    near = [min((x + 1.0) ** 2 + (y - s) ** 2 for s in (0.5, -0.5)) <= 0.25 for x, y in pts]
+    want = sum(near) / len(pts)
+    assert got[H].coverage == pytest.approx(want)
+    # occupancy in the team's attacking frame: away attacks -x in the first half, so mirrored
+    occ_h, occ_a = got[H].occupancy, got[A].occupancy
+    assert sum(map(sum, occ_h)) == sum(map(sum, occ_a)) == 6
+    assert occ_h[4][5] == 3  # (-1.0, 0.5): cell (4, 5) of 12 x 8 half-metre cells
+    assert occ_a[4][2] == occ_a[4][6] == 3  # (1.0, 1.0) -> (-1.0, -1.0): cell (4, 2); (1.0, -1.0) -> (4, 6)

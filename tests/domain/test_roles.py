@@ -179,3 +179,19 @@ def test_reach_uses_per_robot_speeds_and_ignores_penalised_opponents() -> None:
     # kicker 1 is 1.2 m away, the nearest opponent on the field 1.6 m: rho = 1.2 * speed / 0.3
     assert d.positioning[2].reach == pytest.approx(1.2 * 0.6 / 0.3, abs=1e-12)
     assert d.positioning[3].reach == pytest.approx(1.2 * strat.DEFAULT_SPEED / 0.3, abs=1e-12)
+
+
+def test_the_previous_kicker_stays_kicker_within_the_margin_only() -> None:
+    from soccermdp.domain.frame import Pose
+    from soccermdp.domain.situation import RobotState
+
+    own = (RobotState(1, Pose(-2.8, 0.0), goalie=True), RobotState(2, Pose(0.5, 0.0)),
+           RobotState(3, Pose(0.0, 0.6)), RobotState(4, Pose(-1.0, 0.0)))
+    ball = Point(0.0, 0.0)
+    assert assign_roles(own, ball).kicker.id == 2  # type: ignore[union-attr]  # 0.5 m against 0.6 m
+    assert assign_roles(own, ball, keep=3, margin=0.15).kicker.id == 3  # type: ignore[union-attr]
+    assert assign_roles(own, ball, keep=3, margin=0.05).kicker.id == 2  # type: ignore[union-attr]
+    assert assign_roles(own, ball, keep=1, margin=5.0).kicker.id == 2  # type: ignore[union-attr]  # not the goalie
+    assert assign_roles(own, ball, keep=9, margin=5.0).kicker.id == 2  # type: ignore[union-attr]  # unknown id
+    kept = assign_roles(own, ball, keep=3, margin=0.15)
+    assert [r.id for r in kept.positioning] == [2, 4]
