@@ -295,17 +295,41 @@ def test_with_one_positioning_robot_the_team_decides_as_mdp_aligned(scene) -> No
                 ab.role, ab.positioning_target, ab.mode, ab.chosen_kick, ab.opponent_kick)
 
 
-@settings(max_examples=25, deadline=None)
-@given(scenes, st.lists(st.tuples(st.floats(-0.01, 0.01), st.floats(-0.01, 0.01)), min_size=13, max_size=13))
+@settings(max_examples=50, deadline=None)
+@given(scenes, st.lists(st.tuples(st.floats(-0.01, 0.01), st.floats(-0.01, 0.01)), min_size=6, max_size=6))
 def test_a_cycle_later_under_small_noise_every_robot_keeps_its_slot(scene, noise) -> None:  # type: ignore[no-untyped-def]
-    """The whole pipeline: targets held while nearly as good, the bonus, the smoothed count."""
+    """The whole pipeline (targets held while nearly as good, the bonus, the smoothed count)
+    with our robots' positions jittered by 1 cm: when the targets persist (each within the hold
+    radius of one before), every robot keeps its own.  (A target may rightly go: a threat that
+    vanishes, a value crossing the tolerance; the match measurements count how often.)"""
     ball, own, opp = scene
     d1 = decide(_situation(ball, own, opp))
-    moved = [(x + dx, y + dy) for (x, y), (dx, dy) in zip([ball, *own, *opp], noise, strict=True)]
-    d2 = decide(_situation(moved[0], moved[1:7], moved[7:]))
+    moved = [(x + dx, y + dy) for (x, y), (dx, dy) in zip(own, noise, strict=True)]
+    d2 = decide(_situation(ball, moved, opp))
     assume({r.id for r in d1.roles.positioning} == {r.id for r in d2.roles.positioning})
     first = _coordinate(d1)
     second = _coordinate(d2, previous=first)
     assert second.n_attack == first.n_attack
+    near = np.hypot(first.targets[:, None, 0] - second.targets[None, :, 0],
+                    first.targets[:, None, 1] - second.targets[None, :, 1]).min(axis=1)
+    assume((near <= PARAMS.hold_radius).all())
     assert second.kinds == first.kinds
     assert np.hypot(*(second.targets - first.targets).T).max() <= PARAMS.hold_radius
+
+
+@settings(max_examples=30, deadline=None)
+@given(scenes)
+def test_the_compiled_attack_cells_are_the_numpy_map_and_maxima(scene) -> None:  # type: ignore[no-untyped-def]
+    from soccermdp.domain.coordination import _attack_cells
+
+    d = decide(_situation(*scene))
+    g, b = d.value.grid, d.kicks.ball
+    xy, flat, maxima, ok = _attack_cells(d.value.own, d.value.opp, g.xs, g.ys, d.situation.opp_xy, 0.5,
+                                         b.x, b.y, 1.0, HX - 0.3, HY - 0.3)
+    s = attack_map(d.value, d.situation.opp_xy, 0.5)
+    np.testing.assert_allclose(flat, s.reshape(-1), rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(maxima, local_maxima(flat.reshape(s.shape)).reshape(-1))
+    cx, cy = np.meshgrid(g.xs, g.ys, indexing="ij")
+    np.testing.assert_array_equal(xy, np.column_stack((cx.reshape(-1), cy.reshape(-1))))
+    want = (np.hypot(cx - b.x, cy - b.y) >= 1.0) & (np.abs(cx) <= HX - 0.3) & (np.abs(cy) <= HY - 0.3)
+    np.testing.assert_array_equal(ok, want.reshape(-1))

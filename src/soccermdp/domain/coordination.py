@@ -41,6 +41,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from scipy.optimize import linear_sum_assignment
 
 from soccermdp.domain.config import FieldSpec
@@ -72,8 +73,9 @@ class CoordinationParams:
     tolerance: float = 0.35
     #: A target within this (m) of a robot's previous target continues its slot ...
     hold_radius: float = 0.75
-    #: ... and costs this many seconds less (hysteresis).
-    hold_bonus: float = 3.0
+    #: ... and costs this many seconds less (hysteresis): 2 m at a NAO's 0.2 m/s, more than a
+    #: held target's move within ``hold_radius`` changes a walking time.
+    hold_bonus: float = 10.0
     #: The attack count changes only when p_now n leaves the held count by 0.5 + this ...
     count_margin: float = 0.5
     #: ... with p_now smoothed over the cycles: each new p_now enters with this weight
@@ -137,12 +139,70 @@ def attack_split(p_now: float, n: int, held: int | None, margin: float) -> int:
     return min(max(math.floor(want + 0.5), 0), n)
 
 
-def _far(pts: np.ndarray, k: int, sep: float) -> np.ndarray:
-    """Which of ``pts`` lie at least ``sep`` from ``pts[k]`` (``sep`` 0: anywhere but on it)."""
-    d = pts - pts[k]
-    d2 = d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]
-    out: np.ndarray = d2 >= sep * sep if sep > 0.0 else d2 > 0.0
-    return out
+@njit(cache=True)
+def _thin_kernel(
+    pts: np.ndarray, count: int, separation: float, keep: np.ndarray, good: np.ndarray, hold: float,
+    avoid: np.ndarray,
+) -> np.ndarray:  # pragma: no cover - compiled; tested through _thin
+    m = pts.shape[0]
+    picked = np.empty(count, dtype=np.int64)
+    n = 0
+    free = np.ones(m, dtype=np.bool_)
+    s2 = separation * separation
+    if avoid.shape[0] > 0:
+        any_free = False
+        for i in range(m):
+            for a in range(avoid.shape[0]):
+                dx, dy = pts[i, 0] - avoid[a, 0], pts[i, 1] - avoid[a, 1]
+                if dx * dx + dy * dy < s2:
+                    free[i] = False
+                    break
+            any_free = any_free or free[i]
+        if not any_free:
+            free[:] = True
+    # hysteresis: each kept target moves to the nearest good point within hold (distinct)
+    taken = np.zeros(m, dtype=np.bool_)
+    h2 = hold * hold
+    for r in range(min(keep.shape[0], count)):
+        best, bk = math.inf, -1
+        for i in range(m):
+            if good[i] and not taken[i]:
+                dx, dy = pts[i, 0] - keep[r, 0], pts[i, 1] - keep[r, 1]
+                d = dx * dx + dy * dy
+                if d < best:
+                    best, bk = d, i
+        if bk >= 0 and best <= h2:
+            for i in range(m):  # distinct: no second pick on the same spot
+                if pts[i, 0] == pts[bk, 0] and pts[i, 1] == pts[bk, 1]:
+                    taken[i] = True
+            picked[n] = bk
+            n += 1
+    for step in range(3):
+        if n >= count:
+            break
+        sep = separation if step == 0 else (0.5 * separation if step == 1 else 0.0)
+        q2 = sep * sep
+        for i in range(m):
+            if step == 0 and not free[i]:
+                continue
+            ok = True
+            for k in range(n):
+                dx, dy = pts[i, 0] - pts[picked[k], 0], pts[i, 1] - pts[picked[k], 1]
+                d = dx * dx + dy * dy
+                if (d < q2) if sep > 0.0 else (d == 0.0):
+                    ok = False
+                    break
+            if ok:
+                picked[n] = i
+                n += 1
+                if n >= count:
+                    break
+    for k in range(n, count):
+        picked[k] = picked[0]
+    return picked
+
+
+_NONE = np.empty((0, 2))
 
 
 def _thin(
@@ -152,7 +212,7 @@ def _thin(
 ) -> np.ndarray:
     """The first ``count`` of ``points`` in ``order`` that lie ``separation`` from every earlier pick.
 
-    Greedy: one vectorised suppression per pick (``count`` steps, not one per point).  When
+    Greedy (compiled: a loop over the ordered points, not one numpy call per point).  When
     fewer than ``count`` are that far apart, the rest come at half the separation, then at
     any distance > 0 (distinct points), then repeated, so every robot still gets a target.
 
@@ -163,42 +223,13 @@ def _thin(
     ``avoid``: points already taken (the other kind's targets), kept ``separation`` from
     while that leaves any point.
     """
-    pts = points[order]
-    if pts.shape[0] == 0:
+    pts = np.ascontiguousarray(points[order], dtype=np.float64)
+    if pts.shape[0] == 0 or count <= 0:
         return np.empty((0, 2))
-    free = np.ones(pts.shape[0], dtype=bool)
-    if avoid is not None:
-        for row in avoid:
-            free &= np.hypot(pts[:, 0] - row[0], pts[:, 1] - row[1]) >= separation
-        if not free.any():
-            free[:] = True
-    picked: list[int] = []
-    if keep is not None and keep.shape[0] and good is not None:
-        # last cycle's targets obeyed the separation then: held, they need only be distinct
-        ok = good[order].copy()
-        for row in keep[:count]:
-            d = np.hypot(pts[:, 0] - row[0], pts[:, 1] - row[1])
-            d[~ok] = np.inf
-            k = int(np.argmin(d))
-            if d[k] <= hold:
-                picked.append(k)
-                ok &= _far(pts, k, 0.0)
-    for sep in (separation, 0.5 * separation, 0.0):
-        if len(picked) >= count:
-            break
-        alive = free.copy() if sep == separation else np.ones(pts.shape[0], dtype=bool)
-        for k in picked:
-            alive &= _far(pts, k, sep)
-        while len(picked) < count:
-            left = np.flatnonzero(alive)
-            if left.size == 0:
-                break
-            k = int(left[0])
-            picked.append(k)
-            alive &= _far(pts, k, sep)
-    while len(picked) < count:
-        picked.append(picked[0])
-    out: np.ndarray = pts[np.array(picked, dtype=np.int64)]
+    k = _NONE if keep is None or good is None else np.ascontiguousarray(keep, dtype=np.float64)
+    g = np.zeros(pts.shape[0], dtype=np.bool_) if good is None else np.ascontiguousarray(good[order])
+    a = _NONE if avoid is None else np.ascontiguousarray(avoid, dtype=np.float64)
+    out: np.ndarray = pts[_thin_kernel(pts, count, separation, k, g, hold, a)]
     return out
 
 
@@ -218,10 +249,61 @@ def attack_map(value: BallControlValue, opp_xy: np.ndarray, slack: float) -> np.
 
 def local_maxima(s: np.ndarray) -> np.ndarray:
     """Cells whose value no 8-neighbour exceeds (a plateau counts every cell), as a mask."""
-    pad = np.pad(s, 1, mode="constant", constant_values=-np.inf)
-    win = np.lib.stride_tricks.sliding_window_view(pad, (3, 3))
-    out: np.ndarray = s >= win.max(axis=(2, 3))
+    nx, ny = s.shape
+    pad = np.full((nx + 2, ny + 2), -np.inf)
+    pad[1:-1, 1:-1] = s
+    out = np.ones(s.shape, dtype=bool)
+    for di in (0, 1, 2):  # the eight shifted copies: eight array operations, no loop over cells
+        for dj in (0, 1, 2):
+            if di != 1 or dj != 1:
+                out &= s >= pad[di : di + nx, dj : dj + ny]
     return out
+
+
+@njit(cache=True)
+def _attack_cells(
+    v0: np.ndarray, v1: np.ndarray, xs: np.ndarray, ys: np.ndarray, opp_xy: np.ndarray, slack: float,
+    bx: float, by: float, clearance: float, hx: float, hy: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:  # pragma: no cover - compiled
+    """:func:`attack_map`, :func:`local_maxima` and the cells allowed (off the ball, inside),
+    flat (cell ``i * ny + j``), in one compiled pass; (xy, score, maxima, ok)."""
+    nx, ny = v0.shape
+    m = nx * ny
+    xy = np.empty((m, 2))
+    score = np.empty((nx, ny))
+    for i in range(nx):
+        for j in range(ny):
+            x, y = xs[i], ys[j]
+            if opp_xy.shape[0] == 0:
+                score[i, j] = v0[i, j]
+            else:
+                e2 = math.inf
+                for k in range(opp_xy.shape[0]):
+                    dx, dy = x - opp_xy[k, 0], y - opp_xy[k, 1]
+                    e2 = min(e2, dx * dx + dy * dy)
+                e = math.sqrt(e2)
+                p = e / (e + slack) if e + slack > 0.0 else 0.5
+                score[i, j] = p * v0[i, j] + (1.0 - p) * v1[i, j]
+            xy[i * ny + j, 0] = x
+            xy[i * ny + j, 1] = y
+    flat = np.empty(m)
+    maxima = np.empty(m, dtype=np.bool_)
+    ok = np.empty(m, dtype=np.bool_)
+    c2 = clearance * clearance
+    for i in range(nx):
+        for j in range(ny):
+            v = score[i, j]
+            top = True
+            for a in range(max(i - 1, 0), min(i + 2, nx)):
+                for b in range(max(j - 1, 0), min(j + 2, ny)):
+                    if score[a, b] > v:
+                        top = False
+            k = i * ny + j
+            flat[k] = v
+            maxima[k] = top
+            dx, dy = xs[i] - bx, ys[j] - by
+            ok[k] = dx * dx + dy * dy >= c2 and abs(xs[i]) <= hx and abs(ys[j]) <= hy
+    return xy, flat, maxima, ok
 
 
 def attack_targets(
@@ -235,20 +317,18 @@ def attack_targets(
     if count <= 0:
         return np.empty((0, 2))
     g = value.grid
-    s = attack_map(value, opp_xy, params.receive_slack)
-    xy = np.stack(np.broadcast_arrays(g.xs[:, None], g.ys[None, :]), axis=-1).reshape(-1, 2)
-    flat = s.reshape(-1)
-    maxima = local_maxima(s).reshape(-1)
-    far = np.hypot(xy[:, 0] - ball.x, xy[:, 1] - ball.y) >= params.ball_clearance
-    hx, hy = field.half_length - params.margin, field.half_width - params.margin
-    inside = (np.abs(xy[:, 0]) <= hx) & (np.abs(xy[:, 1]) <= hy)
-    ok = far & inside
+    xy, flat, maxima, ok = _attack_cells(
+        value.own, value.opp, g.xs, g.ys, np.ascontiguousarray(opp_xy, dtype=np.float64),
+        params.receive_slack, ball.x, ball.y, params.ball_clearance,
+        field.half_length - params.margin, field.half_width - params.margin,
+    )
     if not ok.any():
-        ok = np.ones_like(ok)
+        ok[:] = True
     good = ok & (flat >= flat[ok].max() - params.tolerance)
     # order: the good local maxima first, then the rest, each by score descending, ties by cell index
-    order = np.lexsort((np.arange(flat.size), -flat, ~(maxima & good)))
-    order = order[ok[order]]
+    order = np.argsort(-flat, kind="stable")
+    first = (maxima & good)[order]
+    order = np.concatenate((order[first], order[~first & ok[order]]))
     out: np.ndarray = _thin(xy, order, count, params.separation, keep, good, params.hold_radius)
     return out
 

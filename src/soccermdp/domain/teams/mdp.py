@@ -353,7 +353,10 @@ class MdpBrain(TeamBrain):
             v = self.variant
             if v.kicker_margin > 0.0 and self._kicker is not None and _field_players(perception) >= 3:
                 hint = (self._kicker, v.kicker_margin)
-            d = self.maker.decide(situation, positioning_for=me, keep_kicker=hint)
+            # a coordinated team with two or more positioning robots needs no eq. 19 target
+            team = isinstance(v.positioning, CoordinatedPositioning) and _field_players(perception) >= 3
+            alone = not team
+            d = self.maker.decide(situation, positioning_for=me if alone else _NO_ROBOT, keep_kicker=hint)
             self._kicker = None if d.roles.kicker is None else d.roles.kicker.id
         else:  # the learned model's p_now races to where the ball will stop
             d = self.maker.decide(situation, me, perception.ball_velocity)
@@ -409,6 +412,10 @@ class MdpBrain(TeamBrain):
                 return k
         self._commit = (ev.best, ev.ball)
         return ev.best
+
+
+#: ``positioning_for`` no robot has: the decision computes no eq. 19 target.
+_NO_ROBOT = -(2**31)
 
 
 def _field_players(perception: Perception) -> int:
