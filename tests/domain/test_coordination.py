@@ -333,3 +333,34 @@ def test_the_compiled_attack_cells_are_the_numpy_map_and_maxima(scene) -> None: 
     np.testing.assert_array_equal(xy, np.column_stack((cx.reshape(-1), cy.reshape(-1))))
     want = (np.hypot(cx - b.x, cy - b.y) >= 1.0) & (np.abs(cx) <= HX - 0.3) & (np.abs(cy) <= HY - 0.3)
     np.testing.assert_array_equal(ok, want.reshape(-1))
+
+
+@settings(max_examples=30, deadline=None)
+@given(scenes)
+def test_the_compiled_cover_points_are_the_numpy_ones(scene) -> None:  # type: ignore[no-untyped-def]
+    from soccermdp.domain.coordination import _cover_points
+    from soccermdp.domain.kicking import Outcome
+
+    d = decide(_situation(*scene))
+    k, b = d.kicks, d.kicks.ball
+    cover, usable, far = _cover_points(k.targets, k.outcomes, b.x, b.y, -HX, 0.35, HX - 0.3, HY - 0.3, 1.0)
+    shot = k.outcomes == Outcome.GOAL_AGAINST.value
+    threat = k.targets.copy()
+    threat[shot] = (b.x, b.y)
+    want = threat + 0.35 * (np.array([-HX, 0.0]) - threat)
+    want = np.column_stack((np.clip(want[:, 0], -HX + 0.3, HX - 0.3), np.clip(want[:, 1], -HY + 0.3, HY - 0.3)))
+    np.testing.assert_array_equal(cover, want)
+    np.testing.assert_array_equal(usable, shot | (k.outcomes == Outcome.FIELD.value))
+    np.testing.assert_array_equal(far, np.hypot(want[:, 0] - b.x, want[:, 1] - b.y) >= 1.0)
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.integers(1, 5), st.integers(1, 6), st.data())
+def test_the_cost_is_the_plain_one(n: int, m: int, data: st.DataObject) -> None:
+    pt = st.tuples(st.floats(-4.0, 4.0), st.floats(-3.0, 3.0))
+    xy = data.draw(st.lists(pt, min_size=n, max_size=n))
+    targets = np.array(data.draw(st.lists(pt, min_size=m, max_size=m)))
+    prev = data.draw(st.lists(st.one_of(st.none(), pt), min_size=n, max_size=n))
+    previous = np.array([(math.nan, math.nan) if p is None else p for p in prev])
+    got = assignment_cost(np.array(xy), np.full(n, SPL.robot_speed), targets, previous, PARAMS)
+    np.testing.assert_allclose(got, _plain_cost(xy, SPL.robot_speed, targets, prev), rtol=0, atol=1e-12)

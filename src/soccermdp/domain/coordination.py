@@ -333,6 +333,30 @@ def attack_targets(
     return out
 
 
+@njit(cache=True)
+def _cover_points(
+    targets: np.ndarray, outcomes: np.ndarray, bx: float, by: float, gx: float, frac: float,
+    hx: float, hy: float, clearance: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:  # pragma: no cover - compiled
+    """Each opponent kick's cover point (``frac`` of the way from its target, or from the ball
+    for a shot, to our goal's centre (gx, 0), kept inside), whether the kick is one to cover
+    (a shot or in the field), and whether its cover point is ``clearance`` off the ball."""
+    n = targets.shape[0]
+    cover = np.empty((n, 2))
+    usable = np.empty(n, dtype=np.bool_)
+    far = np.empty(n, dtype=np.bool_)
+    for k in range(n):
+        o = outcomes[k]
+        shot = o == Outcome.GOAL_AGAINST
+        tx, ty = (bx, by) if shot else (targets[k, 0], targets[k, 1])
+        x = min(max(tx + frac * (gx - tx), -hx), hx)
+        y = min(max(ty + frac * (0.0 - ty), -hy), hy)
+        cover[k, 0], cover[k, 1] = x, y
+        usable[k] = shot or o == Outcome.FIELD
+        far[k] = math.hypot(x - bx, y - by) >= clearance
+    return cover, usable, far
+
+
 def defence_targets(
     field: FieldSpec, kicks: KickEvaluation, count: int, params: CoordinationParams,
     keep: np.ndarray | None = None, avoid: np.ndarray | None = None,
@@ -343,17 +367,10 @@ def defence_targets(
     if count <= 0:
         return np.empty((0, 2))
     b = kicks.ball
-    o = kicks.outcomes
-    threat = kicks.targets.copy()
-    shot = o == Outcome.GOAL_AGAINST.value
-    threat[shot] = (b.x, b.y)  # a shot is covered between the ball and the goal
-    usable = shot | (o == Outcome.FIELD.value)
-    goal = np.array([-field.half_length, 0.0])
-    cover = threat + params.cover_fraction * (goal - threat)
-    hx, hy = field.half_length - params.margin, field.half_width - params.margin
-    cover[:, 0] = np.clip(cover[:, 0], -hx, hx)
-    cover[:, 1] = np.clip(cover[:, 1], -hy, hy)
-    far = np.hypot(cover[:, 0] - b.x, cover[:, 1] - b.y) >= params.ball_clearance
+    cover, usable, far = _cover_points(
+        kicks.targets, kicks.outcomes, b.x, b.y, -field.half_length, params.cover_fraction,
+        field.half_length - params.margin, field.half_width - params.margin, params.ball_clearance,
+    )
     q = kicks.q_them
     first = usable & far
     if not first.any():
@@ -364,6 +381,29 @@ def defence_targets(
     return out
 
 
+@njit(cache=True)
+def _cost_kernel(
+    robots_xy: np.ndarray, speeds: np.ndarray, targets: np.ndarray, previous: np.ndarray,
+    hold_radius: float, hold_bonus: float,
+) -> np.ndarray:  # pragma: no cover - compiled; tested through assignment_cost
+    n, m = robots_xy.shape[0], targets.shape[0]
+    cost = np.empty((n, m))
+    for i in range(n):
+        for j in range(m):
+            cost[i, j] = math.hypot(robots_xy[i, 0] - targets[j, 0], robots_xy[i, 1] - targets[j, 1]) / speeds[i]
+        px, py = previous[i, 0], previous[i, 1]
+        if m == 0 or math.isnan(px):
+            continue
+        best, bj = math.inf, 0
+        for j in range(m):
+            d = math.hypot(px - targets[j, 0], py - targets[j, 1])
+            if d < best:
+                best, bj = d, j
+        if best <= hold_radius:
+            cost[i, bj] -= hold_bonus
+    return cost
+
+
 def assignment_cost(
     robots_xy: np.ndarray, speeds: np.ndarray, targets: np.ndarray, previous: np.ndarray,
     params: CoordinationParams,
@@ -371,17 +411,13 @@ def assignment_cost(
     """Cost (n robots x m targets): seconds to walk there, minus ``hold_bonus`` for the target
     nearest the robot's previous one if within ``hold_radius`` of it (its slot continued;
     ``previous`` (n, 2), NaN: none; ties: the first target)."""
-    d = np.hypot(robots_xy[:, None, 0] - targets[None, :, 0], robots_xy[:, None, 1] - targets[None, :, 1])
-    cost: np.ndarray = d / speeds[:, None]
-    if targets.shape[0] == 0:
-        return cost
-    held = np.hypot(previous[:, None, 0] - targets[None, :, 0], previous[:, None, 1] - targets[None, :, 1])
-    rows = np.flatnonzero(~np.isnan(previous[:, 0]))
-    if rows.size:
-        j = np.argmin(held[rows], axis=1)
-        close = held[rows, j] <= params.hold_radius
-        cost[rows[close], j[close]] -= params.hold_bonus
-    return cost
+    f = np.float64
+    out: np.ndarray = _cost_kernel(
+        np.ascontiguousarray(robots_xy, dtype=f), np.ascontiguousarray(speeds, dtype=f),
+        np.ascontiguousarray(targets, dtype=f).reshape(-1, 2), np.ascontiguousarray(previous, dtype=f),
+        params.hold_radius, params.hold_bonus,
+    )
+    return out
 
 
 def solve_assignment(cost: np.ndarray) -> np.ndarray:
