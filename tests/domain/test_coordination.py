@@ -348,7 +348,8 @@ def test_the_compiled_cover_points_are_the_numpy_ones(scene) -> None:  # type: i
     threat = k.targets.copy()
     threat[shot] = (b.x, b.y)
     want = threat + 0.35 * (np.array([-HX, 0.0]) - threat)
-    want = np.column_stack((np.clip(want[:, 0], -HX + 0.3, HX - 0.3), np.clip(want[:, 1], -HY + 0.3, HY - 0.3)))
+    want = np.column_stack((np.clip(want[:, 0], -HX + 0.3, HX - 0.3),
+                            np.clip(want[:, 1], -HY + 0.3, HY - 0.3)))
     np.testing.assert_array_equal(cover, want)
     np.testing.assert_array_equal(usable, shot | (k.outcomes == Outcome.FIELD.value))
     np.testing.assert_array_equal(far, np.hypot(want[:, 0] - b.x, want[:, 1] - b.y) >= 1.0)

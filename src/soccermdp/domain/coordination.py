@@ -390,7 +390,8 @@ def _cost_kernel(
     cost = np.empty((n, m))
     for i in range(n):
         for j in range(m):
-            cost[i, j] = math.hypot(robots_xy[i, 0] - targets[j, 0], robots_xy[i, 1] - targets[j, 1]) / speeds[i]
+            d = math.hypot(robots_xy[i, 0] - targets[j, 0], robots_xy[i, 1] - targets[j, 1])
+            cost[i, j] = d / speeds[i]
         px, py = previous[i, 0], previous[i, 1]
         if m == 0 or math.isnan(px):
             continue
