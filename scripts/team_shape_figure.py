@@ -30,7 +30,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--length", type=float, default=9.0, help="field length (m), default 9")
     ap.add_argument("--width", type=float, default=6.0, help="field width (m), default 6")
     args = ap.parse_args(argv)
-    fig, axes = plt.subplots(1, len(args.panels), figsize=(5.2 * len(args.panels), 3.9), squeeze=False)
+    fig, axes = plt.subplots(1, len(args.panels), figsize=(5.6 * len(args.panels), 4.0), squeeze=False)
     hx, hy = 0.5 * args.length, 0.5 * args.width
     images = []
     for ax, spec in zip(axes[0], args.panels, strict=True):
@@ -45,9 +45,9 @@ def main(argv: list[str] | None = None) -> int:
         ax.axvline(0.0, color="w", lw=0.6)
         sh, st = t["shape"], t["stability"]
         minutes = st["seconds"] / 60.0
-        ax.set_title(f"{label}: spacing {sh['spacing']:.2f} m, coverage {100 * sh['coverage']:.1f} %\n"
-                     f"slot switches {st['slot_switches'] / minutes:.1f} / robot-min,"
-                     f" {t['matches']} matches", fontsize=9)
+        ax.set_title(f"{label} ({t['matches']} matches)\n"
+                     f"spacing {sh['spacing']:.2f} m, coverage {100 * sh['coverage']:.1f} %,"
+                     f" slot switches {st['slot_switches'] / minutes:.1f}/min", fontsize=8)
         ax.set_xlabel("x (m), attacking to the right")
         ax.set_ylabel("y (m)")
     vmax = max(float(np.max(im.get_array())) for im in images)
