@@ -68,6 +68,8 @@ class CoordinationParams:
     cover_fraction: float = 0.35
     #: Targets are kept this far (m) inside the touch lines and goal lines.
     margin: float = 0.3
+    #: Attack targets only within this (m) of the ball (inf: the whole field).
+    attack_reach: float = math.inf
     #: A target stays while it is within this of the best target's value (attack: the map's
     #: value; defence: the Q of the kick it covers) ...
     tolerance: float = 0.35
@@ -88,6 +90,8 @@ class CoordinationParams:
             v = getattr(self, key)
             if not math.isfinite(v) or v < 0.0:
                 raise InputError(key, f"must be a finite number >= 0, got {v!r}")
+        if math.isnan(self.attack_reach) or self.attack_reach <= 0.0:
+            raise InputError("attack_reach", f"must be > 0 (inf: the whole field), got {self.attack_reach!r}")
         if not 0.0 < self.smoothing <= 1.0:
             raise InputError("smoothing", f"must lie in (0, 1], got {self.smoothing!r}")
         if not 0.0 <= self.cover_fraction <= 1.0:
@@ -322,6 +326,8 @@ def attack_targets(
         params.receive_slack, ball.x, ball.y, params.ball_clearance,
         field.half_length - params.margin, field.half_width - params.margin,
     )
+    if math.isfinite(params.attack_reach):
+        ok &= np.hypot(xy[:, 0] - ball.x, xy[:, 1] - ball.y) <= params.attack_reach
     if not ok.any():
         ok[:] = True
     good = ok & (flat >= flat[ok].max() - params.tolerance)
