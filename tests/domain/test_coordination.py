@@ -365,3 +365,15 @@ def test_the_cost_is_the_plain_one(n: int, m: int, data: st.DataObject) -> None:
     previous = np.array([(math.nan, math.nan) if p is None else p for p in prev])
     got = assignment_cost(np.array(xy), np.full(n, SPL.robot_speed), targets, previous, PARAMS)
     np.testing.assert_allclose(got, _plain_cost(xy, SPL.robot_speed, targets, prev), rtol=0, atol=1e-12)
+
+
+@settings(max_examples=20, deadline=None)
+@given(scenes)
+def test_attack_reach_keeps_attack_targets_near_the_ball(scene) -> None:  # type: ignore[no-untyped-def]
+    d = decide(_situation(*scene))
+    near = CoordinationParams(attack_reach=3.0, separation=0.5)
+    att = attack_targets(SPL.field, d.value, d.kicks.ball, d.situation.opp_xy, 3, near)
+    b = d.kicks.ball
+    assert (np.hypot(att[:, 0] - b.x, att[:, 1] - b.y) <= 3.0 + 1e-12).all()
+    with pytest.raises(InputError, match="attack_reach"):
+        CoordinationParams(attack_reach=0.0)
