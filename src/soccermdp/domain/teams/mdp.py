@@ -30,6 +30,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from soccermdp.domain.config import FieldSpec, Preset
+from soccermdp.domain.coordination import DEFAULT_PARAMS, Assignment, CoordinationParams, coordinate
 from soccermdp.domain.decision import Decision, DecisionMaker
 from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point, Pose
@@ -210,6 +211,42 @@ class Eq19Positioning:
 
 
 @dataclass(frozen=True, slots=True)
+class CoordinatedPositioning:
+    """Issue 14's positioning: every robot computes the team's assignment of its positioning
+    robots to whole-field attack and defence targets and takes its own slot
+    (:mod:`soccermdp.domain.coordination`); the brain keeps the last assignment for the
+    hysteresis.  With one positioning robot it is the paper's eq. 19 (:class:`Eq19Positioning`).
+    """
+
+    params: CoordinationParams = DEFAULT_PARAMS
+
+    def act(
+        self, brain: MdpBrain, perception: Perception, d: Decision, best: KickCandidate,
+        opp_kick: KickCandidate,
+    ) -> tuple[RobotCommand, Annotation] | None:
+        team = d.roles.positioning
+        if len(team) < 2:
+            brain.assignment = None
+            return _EQ19.act(brain, perception, d, best, opp_kick)
+        s = d.situation
+        xy = np.array([(r.pose.x, r.pose.y) for r in team], dtype=np.float64)
+        speeds = np.array([s.speed_of(r) for r in team], dtype=np.float64)
+        weight = d.p_now if s.params.opponent_term else 1.0
+        a = coordinate(
+            brain.field, d.value, d.kicks, weight, [r.id for r in team], xy, speeds, s.opp_xy,
+            brain.assignment, self.params,
+        )
+        brain.assignment = a
+        slot = a.slot(perception.me.number)
+        if slot is None:
+            return None
+        t, kind = slot
+        b = d.kicks.ball
+        cmd = go_to(perception, brain.body, Pose(t.x, t.y, math.atan2(b.y - t.y, b.x - t.x)))
+        return cmd, Annotation("P", (), best, opp_kick, t, kind, value=value_grid(d))
+
+
+@dataclass(frozen=True, slots=True)
 class FormationPositioning:
     """The priority team's ball-following formation (an ablation of eq. 19)."""
 
@@ -248,7 +285,8 @@ class MdpVariant:
     The behaviours are strategy objects, given to the brain when it is made.
     """
 
-    #: Eq19Positioning(): the paper's; FormationPositioning(): the priority team's formation.
+    #: Eq19Positioning(): the paper's; FormationPositioning(): the priority team's formation;
+    #: CoordinatedPositioning(): one assignment of the team's positioning robots (issue 14).
     positioning: PositioningStrategy = Eq19Positioning()
     #: DecisionCoreKick(): the kicking decision; GoalCentreKick(): shoot at the goal centre.
     kicking: KickerStrategy = DecisionCoreKick()
@@ -264,14 +302,19 @@ class MdpVariant:
     learned_shots: bool = False
     #: Where the goalie guards: ArcGuard() (the shared skill) or BisectorGuard() (B-Human's).
     goalie: GuardStrategy = ArcGuard()
+    #: With three or more field players on the field: the kicker of this robot's previous
+    #: decision stays kicker while within this (m) of the nearest field player's distance to
+    #: the ball (0: MODEL.md's nearest robot; MODEL.md's decision only, not ``learned``).
+    kicker_margin: float = 0.0
 
     def __post_init__(self) -> None:
-        for key in ("commit_q", "commit_ball"):
+        for key in ("commit_q", "commit_ball", "kicker_margin"):
             v = getattr(self, key)
             if not math.isfinite(v) or v < 0.0:
                 raise InputError(key, f"must be a finite number >= 0, got {v!r}")
         for key, kind, known in (
-            ("positioning", PositioningStrategy, "Eq19Positioning, FormationPositioning"),
+            ("positioning", PositioningStrategy,
+             "Eq19Positioning, FormationPositioning, CoordinatedPositioning"),
             ("kicking", KickerStrategy, "DecisionCoreKick, GoalCentreKick"),
             ("goalie", GuardStrategy, "ArcGuard, BisectorGuard"),
         ):
@@ -282,6 +325,7 @@ class MdpVariant:
 
 #: The paper's team.
 PAPER = MdpVariant()
+_EQ19 = Eq19Positioning()
 
 
 class MdpBrain(TeamBrain):
@@ -302,6 +346,9 @@ class MdpBrain(TeamBrain):
         else:
             self.maker = DecisionMaker()
         self._commit: tuple[int, Point] | None = None  # (kick index, ball when chosen)
+        #: The team's last coordinated assignment as this robot computed it (CoordinatedPositioning).
+        self.assignment: Assignment | None = None
+        self._kicker: int | None = None  # the kicker of this robot's previous decision
         self.last_decision: Decision | None = None
 
     def play(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
@@ -316,7 +363,15 @@ class MdpBrain(TeamBrain):
         me = perception.me.number
         situation = situation_of(perception, self.preset, ball)
         if self.maker.model is None:
-            d = self.maker.decide(situation, positioning_for=me)
+            hint = None
+            v = self.variant
+            if v.kicker_margin > 0.0 and self._kicker is not None and _field_players(perception) >= 3:
+                hint = (self._kicker, v.kicker_margin)
+            # a coordinated team with two or more positioning robots needs no eq. 19 target
+            team = isinstance(v.positioning, CoordinatedPositioning) and _field_players(perception) >= 3
+            alone = not team
+            d = self.maker.decide(situation, positioning_for=me if alone else _NO_ROBOT, keep_kicker=hint)
+            self._kicker = None if d.roles.kicker is None else d.roles.kicker.id
         else:  # the learned model's p_now races to where the ball will stop
             d = self.maker.decide(situation, me, perception.ball_velocity)
         self.last_decision = d
@@ -371,6 +426,15 @@ class MdpBrain(TeamBrain):
                 return k
         self._commit = (ev.best, ev.ball)
         return ev.best
+
+
+#: ``positioning_for`` no robot has: the decision computes no eq. 19 target.
+_NO_ROBOT = -(2**31)
+
+
+def _field_players(perception: Perception) -> int:
+    """How many of the robot's team (itself included) are field players on the field."""
+    return sum(1 for r in (perception.me, *perception.teammates) if not (r.penalised or is_goalie(r)))
 
 
 _kick_candidate = maker(KickCandidate)
