@@ -15,8 +15,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
-import platform
 import statistics
 import sys
 import time
@@ -34,6 +32,7 @@ from soccermdp.domain.sim.types import BodySpec, GamePhase, Perception, SeenRobo
 from soccermdp.domain.skills.formation import kickoff_pose
 from soccermdp.domain.teams.dominant import receiving_point
 from soccermdp.domain.teams.registry import get_team, list_teams
+from soccermdp.infra.machine import describe
 
 
 def layout(preset: Preset) -> tuple[list[tuple[int, float, float]], list[tuple[int, float, float]]]:
@@ -85,9 +84,8 @@ def time_team(preset: Preset, make: object, thinks: int) -> list[float]:
 
 
 def machine() -> str:
-    cpu = next((ln.split(":", 1)[1].strip() for ln in Path("/proc/cpuinfo").read_text().splitlines()
-                if ln.startswith("model name")), platform.processor() or "?")
-    return f"{cpu}; {os.cpu_count()} logical CPUs; Python {platform.python_version()}; numpy {np.__version__}"
+    """This machine, in the line every benchmark table prints (:mod:`soccermdp.infra.machine`)."""
+    return describe("numpy", "numba")
 
 
 def p99(xs: list[float]) -> float:

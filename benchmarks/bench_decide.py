@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import platform
 import statistics
 import subprocess
 import sys
@@ -32,7 +31,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-import numba
 import numpy as np
 
 from soccermdp import decide as decide_json
@@ -42,6 +40,7 @@ from soccermdp.domain.decision import decide
 from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.grid import Grid, _build, grid_for
 from soccermdp.domain.situation import RobotState, Situation
+from soccermdp.infra.machine import describe
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -165,18 +164,8 @@ def cold_process_ms(repeat: int) -> float:
 
 
 def machine() -> str:
-    model = platform.processor() or platform.machine()
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                model = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return (
-        f"{model}, {os.cpu_count()} logical CPUs (pinned to 1), Python {platform.python_version()}, "
-        f"numpy {np.__version__}, numba {numba.__version__}"
-    )
+    """This machine, in the line every benchmark table prints (:mod:`soccermdp.infra.machine`)."""
+    return describe("numpy", "numba", note="pinned to 1")
 
 
 def measure(cfg: Config, rng: np.random.Generator, seed: int, repeat: int, naive_repeat: int) -> str:

@@ -16,7 +16,6 @@ import argparse
 import contextlib
 import math
 import os
-import platform
 import statistics
 import sys
 import tempfile
@@ -26,8 +25,6 @@ from pathlib import Path
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
-import numpy as np
-import pymunk
 
 from soccermdp.domain.config import preset
 from soccermdp.domain.frame import Pose, wrap_angle
@@ -45,6 +42,7 @@ from soccermdp.domain.sim.types import (
     RobotCommand,
     RobotKey,
 )
+from soccermdp.infra.machine import describe
 
 
 def _walk_to(me: Pose, x: float, y: float, heading: float) -> RobotCommand:
@@ -130,18 +128,8 @@ def one_run(
 
 
 def machine() -> str:
-    cpu = platform.processor() or "?"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return (
-        f"{cpu}; {os.cpu_count()} logical CPUs; {platform.system()} {platform.release()}; "
-        f"Python {platform.python_version()}; numpy {np.__version__}; pymunk {pymunk.version}"
-    )
+    """This machine, in the line every benchmark table prints (:mod:`soccermdp.infra.machine`)."""
+    return describe("numpy", "pymunk")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -28,7 +28,6 @@ import argparse
 import gc
 import os
 import statistics
-import sys
 import time
 from collections import deque
 from collections.abc import Generator
@@ -44,15 +43,13 @@ from soccermdp.domain.sim.perception import BallMemory
 from soccermdp.domain.sim.state import SimState
 from soccermdp.domain.sim.types import Brain
 from soccermdp.envs.core import EnvConfig, MatchCore
+from soccermdp.infra.machine import describe
 from soccermdp.infra.team_loader import resolve_team
 
 
 def machine() -> str:
-    """The machine line of bench_engine.py (the same words in every benchmark's table)."""
-    sys.path.insert(0, os.path.dirname(__file__))
-    from bench_engine import machine as describe
-
-    return describe()
+    """This machine, in the line every benchmark table prints (:mod:`soccermdp.infra.machine`)."""
+    return describe("numpy", "pymunk", "gymnasium", "pettingzoo")
 
 
 #: CPU seconds of this process: what the env costs, less disturbed by other load on a shared machine

@@ -19,8 +19,6 @@ from __future__ import annotations
 import argparse
 import gzip
 import json
-import os
-import platform
 import statistics
 import tempfile
 import time
@@ -28,27 +26,16 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from soccermdp.domain.learning.samples import LogRecords, samples_from_records
 from soccermdp.infra import cli
 from soccermdp.infra.calibrate_cli import calibrate, log_paths
 from soccermdp.infra.logsamples import read_records, samples_from_logs
+from soccermdp.infra.machine import describe
 
 
 def machine() -> str:
-    cpu = platform.processor() or "?"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return (
-        f"{cpu}; {os.cpu_count()} logical CPUs; {platform.system()} {platform.release()}; "
-        f"Python {platform.python_version()}; numpy {np.__version__}"
-    )
+    """This machine, in the line every benchmark table prints (:mod:`soccermdp.infra.machine`)."""
+    return describe("numpy", "scikit-learn")
 
 
 def naive_records(path: Path) -> LogRecords:

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import platform
 import statistics
 import sys
 import time
@@ -30,6 +29,7 @@ from soccermdp.domain.sim.scenario import initial_state
 from soccermdp.domain.sim.spec import sim_spec
 from soccermdp.domain.sim.types import Brain, RobotKey, Side
 from soccermdp.domain.teams.registry import get_team
+from soccermdp.infra.machine import describe
 from soccermdp.infra.process_match import remote_team_pool
 from soccermdp.infra.remote_brains import Timing
 
@@ -115,14 +115,8 @@ def single_round_trips(n: int) -> tuple[list[float], list[float]]:
 
 
 def machine() -> str:
-    model = platform.machine()
-    for line in Path("/proc/cpuinfo").read_text().splitlines():
-        if line.startswith("model name"):
-            model = line.split(":", 1)[1].strip()
-            break
-    return (
-        f"{model}, {os.cpu_count()} logical CPUs, Python {platform.python_version()}, numpy {np.__version__}"
-    )
+    """This machine, in the line every benchmark table prints (:mod:`soccermdp.infra.machine`)."""
+    return describe("numpy")
 
 
 def main() -> int:

@@ -14,15 +14,13 @@ from __future__ import annotations
 
 import argparse
 import io
-import os
-import platform
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
-from soccermdp import __version__
+from soccermdp.infra.machine import describe
 from soccermdp.infra.tournament.plan import MatchOptions, TournamentConfig
 from soccermdp.infra.tournament.runner import RunSettings, run_tournament
 from soccermdp.infra.tournament.store import read_results
@@ -31,20 +29,8 @@ TEAMS = ("mdp", "chaser", "priority")
 
 
 def machine() -> str:
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo", encoding="utf-8") as fh:
-            for line in fh:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    load = ", ".join(f"{x:.2f}" for x in os.getloadavg()) if hasattr(os, "getloadavg") else "?"
-    return (
-        f"{platform.system()} {platform.release()}, {cpu}, {os.cpu_count()} logical CPUs, load {load}; "
-        f"Python {platform.python_version()}, numpy {np.__version__}, soccermdp {__version__}"
-    )
+    """This machine, in the line every benchmark table prints (:mod:`soccermdp.infra.machine`)."""
+    return describe("numpy", "soccermdp")
 
 
 def run(
