@@ -10,11 +10,10 @@ import struct
 import subprocess
 import sys
 import termios
-from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[2]
-#: Subprocesses import this checkout's code, whatever PYTHONPATH other tests left behind.
-ENV = dict(os.environ, PYTHONPATH=os.pathsep.join([str(REPO / "src"), str(REPO)]))
+from tests.infra.cli_process import ENV, REPO, run_cli
+
+#: (Subprocesses import this checkout's code, whatever PYTHONPATH other tests left behind: ENV.)
 ARGS = ["match", "--home", "chaser", "--away", "chaser", "--duration", "120"]
 
 
@@ -57,14 +56,6 @@ def test_a_terminal_gets_a_progress_bar_and_stdout_only_the_result() -> None:
 
 
 def test_no_bar_when_standard_error_is_not_a_terminal() -> None:
-    r = subprocess.run(
-        [sys.executable, "-m", "soccermdp.infra.cli", *ARGS],
-        cwd=REPO,
-        env=ENV,
-        capture_output=True,
-        text=True,
-        timeout=300,
-        check=False,
-    )
+    r = run_cli(*ARGS)
     assert r.returncode == 0
     assert r.stderr == ""

@@ -4,18 +4,13 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import subprocess
-import sys
-from pathlib import Path
 
 from soccermdp.domain.decision import decide
 from soccermdp.infra.jsonio import decision_to_json, parse_situation
 from soccermdp.infra.summary import summary
+from tests.infra.cli_process import REPO, run_cli
 
-REPO = Path(__file__).resolve().parents[2]
 #: Subprocesses import this checkout's code, whatever PYTHONPATH other tests left behind.
-ENV = dict(os.environ, PYTHONPATH=os.pathsep.join([str(REPO / "src"), str(REPO)]))
 EXAMPLE = REPO / "examples" / "situation.json"
 
 
@@ -59,27 +54,10 @@ def test_penalised_robots_and_no_positioning_robot() -> None:
 
 
 def test_the_command_prints_the_summary_and_not_json() -> None:
-    r = subprocess.run(
-        [sys.executable, "-m", "soccermdp.infra.cli", "decide", str(EXAMPLE), "--summary"],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        check=False,
-        cwd=REPO,
-        env=ENV,
-    )
+    r = run_cli("decide", str(EXAMPLE), "--summary")
     assert r.returncode == 0, r.stderr
     assert r.stdout.splitlines()[1] == "roles: goalie 1, kicker 2, positioning 3"
     assert "{" not in r.stdout
-    bad = subprocess.run(
-        [sys.executable, "-m", "soccermdp.infra.cli", "decide", "-", "--summary"],
-        input='{"ball": [0, 0]}',
-        capture_output=True,
-        text=True,
-        timeout=300,
-        check=False,
-        cwd=REPO,
-        env=ENV,
-    )
+    bad = run_cli("decide", "-", "--summary", stdin='{"ball": [0, 0]}')
     assert bad.returncode == 2
     assert bad.stderr.startswith("soccermdp decide: error: ")

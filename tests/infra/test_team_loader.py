@@ -25,6 +25,7 @@ from soccermdp.domain.teams.registry import ALIASES, get_team, list_teams
 from soccermdp.errors import InputError
 from soccermdp.infra.team_loader import ENTRY_POINT_GROUP, all_teams, installed_team_names, resolve_team
 from tests.infra.brains import Echo
+from tests.infra.cli_process import run_cli
 
 REPO = Path(__file__).resolve().parents[2]
 EXAMPLE = REPO / "examples" / "my_team"
@@ -133,15 +134,7 @@ def test_installed_entry_points_are_listed_and_resolved(
 
 
 def _cli(*args: str, env: dict[str, str]) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "soccermdp.infra.cli", *args],
-        env=env,
-        cwd=REPO,
-        capture_output=True,
-        text=True,
-        timeout=600,
-        check=False,
-    )
+    return run_cli(*args, env=env, timeout=600)
 
 
 def test_match_and_robot_take_an_import_name(tmp_path: Path) -> None:

@@ -1,0 +1,32 @@
+"""Run ``soccermdp`` in a child process, as a user's shell does (for the command-line tests)."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+#: The child imports this checkout's package and the tests' helper teams.
+ENV = dict(os.environ, PYTHONPATH=os.pathsep.join([str(REPO / "src"), str(REPO)]))
+
+
+def run_cli(
+    *args: str,
+    stdin: str | None = None,
+    env: dict[str, str] | None = None,
+    cwd: Path = REPO,
+    timeout: float = 300.0,
+) -> subprocess.CompletedProcess[str]:
+    """``python -m soccermdp.infra.cli ARGS``: its exit code and text output (never raises on exit)."""
+    return subprocess.run(
+        [sys.executable, "-m", "soccermdp.infra.cli", *args],
+        input=stdin,
+        cwd=cwd,
+        env=ENV if env is None else env,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        check=False,
+    )
