@@ -18,22 +18,51 @@ from soccermdp.domain.coordination import (
     Assignment,
     CoordinationParams,
     assignment_cost,
-    attack_map,
     attack_split,
     attack_targets,
     coordinate,
     defence_targets,
-    local_maxima,
     solve_assignment,
 )
 from soccermdp.domain.decision import Decision, decide
 from soccermdp.domain.frame import Point, Pose
+from soccermdp.domain.mdp import BallControlValue
 from soccermdp.domain.situation import RobotState, Situation
 from soccermdp.domain.teams.mdp import MdpBrain
 from soccermdp.domain.teams.registry import get_team
 from soccermdp.errors import InputError
 from tests.domain.skills.kinematic import perception
 from tests.strategies import cost_matrices, squad_scenes
+
+# The plain numpy references of the compiled attack map (coordination._attack_cells).
+
+
+def attack_map(value: BallControlValue, opp_xy: np.ndarray, slack: float) -> np.ndarray:
+    """S(i, j): the ball at cell (i, j) received by one of ours ``slack`` m away (module doc)."""
+    g = value.grid
+    if opp_xy.shape[0] == 0:
+        return np.asarray(value.own, dtype=np.float64)
+    dx = g.xs[:, None, None] - opp_xy[None, None, :, 0]
+    dy = g.ys[None, :, None] - opp_xy[None, None, :, 1]
+    e = np.sqrt((dx * dx + dy * dy).min(axis=2))
+    s = e + slack
+    p = np.divide(e, s, out=np.full_like(e, 0.5), where=s > 0.0)
+    out: np.ndarray = p * value.own + (1.0 - p) * value.opp
+    return out
+
+
+def local_maxima(s: np.ndarray) -> np.ndarray:
+    """Cells whose value no 8-neighbour exceeds (a plateau counts every cell), as a mask."""
+    nx, ny = s.shape
+    pad = np.full((nx + 2, ny + 2), -np.inf)
+    pad[1:-1, 1:-1] = s
+    out = np.ones(s.shape, dtype=bool)
+    for di in (0, 1, 2):  # the eight shifted copies: eight array operations, no loop over cells
+        for dj in (0, 1, 2):
+            if di != 1 or dj != 1:
+                out &= s >= pad[di : di + nx, dj : dj + ny]
+    return out
+
 
 SPL = PRESETS["spl2023"]
 PAPER = PRESETS["spl2009"]

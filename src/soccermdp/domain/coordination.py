@@ -46,6 +46,7 @@ from scipy.optimize import linear_sum_assignment
 
 from soccermdp.domain.config import FieldSpec
 from soccermdp.domain.frame import Point
+from soccermdp.domain.kernels import split
 from soccermdp.domain.kicking import KickEvaluation, Outcome
 from soccermdp.domain.mdp import BallControlValue
 from soccermdp.errors import InputError
@@ -237,40 +238,14 @@ def _thin(
     return out
 
 
-def attack_map(value: BallControlValue, opp_xy: np.ndarray, slack: float) -> np.ndarray:
-    """S(i, j): the ball at cell (i, j) received by one of ours ``slack`` m away (module doc)."""
-    g = value.grid
-    if opp_xy.shape[0] == 0:
-        return np.asarray(value.own, dtype=np.float64)
-    dx = g.xs[:, None, None] - opp_xy[None, None, :, 0]
-    dy = g.ys[None, :, None] - opp_xy[None, None, :, 1]
-    e = np.sqrt((dx * dx + dy * dy).min(axis=2))
-    s = e + slack
-    p = np.divide(e, s, out=np.full_like(e, 0.5), where=s > 0.0)
-    out: np.ndarray = p * value.own + (1.0 - p) * value.opp
-    return out
-
-
-def local_maxima(s: np.ndarray) -> np.ndarray:
-    """Cells whose value no 8-neighbour exceeds (a plateau counts every cell), as a mask."""
-    nx, ny = s.shape
-    pad = np.full((nx + 2, ny + 2), -np.inf)
-    pad[1:-1, 1:-1] = s
-    out = np.ones(s.shape, dtype=bool)
-    for di in (0, 1, 2):  # the eight shifted copies: eight array operations, no loop over cells
-        for dj in (0, 1, 2):
-            if di != 1 or dj != 1:
-                out &= s >= pad[di : di + nx, dj : dj + ny]
-    return out
-
-
 @njit(cache=True)
 def _attack_cells(
     v0: np.ndarray, v1: np.ndarray, xs: np.ndarray, ys: np.ndarray, opp_xy: np.ndarray, slack: float,
     bx: float, by: float, clearance: float, hx: float, hy: float,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:  # pragma: no cover - compiled
-    """:func:`attack_map`, :func:`local_maxima` and the cells allowed (off the ball, inside),
-    flat (cell ``i * ny + j``), in one compiled pass; (xy, score, maxima, ok)."""
+    """The map S of the module doc, its local maxima (no 8-neighbour higher; a plateau counts
+    every cell) and the cells allowed (off the ball, inside), flat (cell ``i * ny + j``), in one
+    compiled pass; (xy, score, maxima, ok)."""
     nx, ny = v0.shape
     m = nx * ny
     xy = np.empty((m, 2))
@@ -285,8 +260,7 @@ def _attack_cells(
                 for k in range(opp_xy.shape[0]):
                     dx, dy = x - opp_xy[k, 0], y - opp_xy[k, 1]
                     e2 = min(e2, dx * dx + dy * dy)
-                e = math.sqrt(e2)
-                p = e / (e + slack) if e + slack > 0.0 else 0.5
+                p, _ = split(slack, math.sqrt(e2))  # the receiver at ``slack``, MODEL.md's race
                 score[i, j] = p * v0[i, j] + (1.0 - p) * v1[i, j]
             xy[i * ny + j, 0] = x
             xy[i * ny + j, 1] = y
@@ -314,7 +288,7 @@ def attack_targets(
     field: FieldSpec, value: BallControlValue, ball: Point, opp_xy: np.ndarray, count: int,
     params: CoordinationParams, keep: np.ndarray | None = None,
 ) -> np.ndarray:
-    """``count`` attack targets (k, 2), best first: the local maxima of :func:`attack_map`
+    """``count`` attack targets (k, 2), best first: the local maxima of the map S (module doc)
     within ``tolerance`` of its best first, then the best other cells, ``separation`` apart,
     none within ``ball_clearance`` of the ball; ``keep``: last cycle's attack targets, held
     while a cell near them stays within ``tolerance`` of the best (:func:`_thin`)."""

@@ -363,14 +363,15 @@ class MdpBrain(TeamBrain):
         me = perception.me.number
         situation = situation_of(perception, self.preset, ball)
         if self.maker.model is None:
-            hint = None
             v = self.variant
-            if v.kicker_margin > 0.0 and self._kicker is not None and _field_players(perception) >= 3:
+            coordinated = isinstance(v.positioning, CoordinatedPositioning)
+            three = (coordinated or v.kicker_margin > 0.0) and _field_players(perception) >= 3
+            hint = None
+            if three and v.kicker_margin > 0.0 and self._kicker is not None:
                 hint = (self._kicker, v.kicker_margin)
             # a coordinated team with two or more positioning robots needs no eq. 19 target
-            team = isinstance(v.positioning, CoordinatedPositioning) and _field_players(perception) >= 3
-            alone = not team
-            d = self.maker.decide(situation, positioning_for=me if alone else _NO_ROBOT, keep_kicker=hint)
+            mine = _NO_ROBOT if three and coordinated else me
+            d = self.maker.decide(situation, positioning_for=mine, keep_kicker=hint)
             self._kicker = None if d.roles.kicker is None else d.roles.kicker.id
         else:  # the learned model's p_now races to where the ball will stop
             d = self.maker.decide(situation, me, perception.ball_velocity)
