@@ -30,7 +30,7 @@ TEAMS = ("mdp", "chaser", "priority")
 
 def machine() -> str:
     """This machine, in the line every benchmark table prints (:mod:`soccermdp.infra.machine`)."""
-    return describe("numpy", "soccermdp")
+    return describe("numpy")
 
 
 def run(

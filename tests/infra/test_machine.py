@@ -29,3 +29,11 @@ def test_the_line_names_the_machine_and_each_library_in_order() -> None:
 def test_a_library_that_is_not_installed_is_a_question_mark() -> None:
     assert package_version("no-such-distribution-soccermdp") == "?"
     assert describe("no-such-distribution-soccermdp").endswith("no-such-distribution-soccermdp ?")
+
+
+def test_the_line_starts_with_this_source_tree_s_version() -> None:
+    """The code's own version, not an editable install's metadata (which keeps the version it
+    was installed with)."""
+    import soccermdp
+
+    assert describe().startswith(f"soccermdp {soccermdp.__version__}; ")

@@ -1,8 +1,10 @@
 """The line that says which machine a measurement ran on.
 
 Every table in ``benchmarks/`` prints it under its rows, so that a number quoted in the docs
-carries its machine: CPU model, logical CPUs, operating system, load average at the time, the
-Python version and the versions of the libraries the measurement depends on.
+carries its code and machine: the package version (this source tree's ``__version__``; an
+editable install's metadata keeps the version it was installed with), CPU model, logical
+CPUs, operating system, load average at the time, the Python version and the versions of the
+libraries the measurement depends on.
 """
 
 from __future__ import annotations
@@ -11,6 +13,8 @@ import os
 import platform
 from importlib import metadata
 from pathlib import Path
+
+from soccermdp import __version__
 
 
 def cpu_model(cpuinfo: Path = Path("/proc/cpuinfo")) -> str:
@@ -33,12 +37,12 @@ def package_version(name: str) -> str:
 
 
 def describe(*packages: str, note: str = "") -> str:
-    """One line: CPU, logical CPUs (``note`` after them, e.g. "pinned to 1"), OS, load, Python,
-    then ``name version`` of each of ``packages`` in the order given."""
+    """One line: soccermdp's version, CPU, logical CPUs (``note`` after them, e.g. "pinned
+    to 1"), OS, load, Python, then ``name version`` of each of ``packages`` in the order given."""
     cpus = f"{os.cpu_count()} logical CPUs" + (f" ({note})" if note else "")
     load = ", ".join(f"{x:.2f}" for x in os.getloadavg()) if hasattr(os, "getloadavg") else "?"
     libs = "".join(f", {p} {package_version(p)}" for p in packages)
     return (
-        f"{cpu_model()}; {cpus}; {platform.system()} {platform.release()}; load {load}; "
-        f"Python {platform.python_version()}{libs}"
+        f"soccermdp {__version__}; {cpu_model()}; {cpus}; {platform.system()} {platform.release()}; "
+        f"load {load}; Python {platform.python_version()}{libs}"
     )
