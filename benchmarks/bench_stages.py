@@ -25,7 +25,7 @@ os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import bench_engine
-from soccermdp.domain import decision, kernels, solver
+from soccermdp.domain import decision, kick_kernels, position_kernels, solver
 from soccermdp.domain.config import preset
 from soccermdp.domain.sim import engine, perception
 from soccermdp.domain.teams import base, mdp
@@ -60,8 +60,8 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     # the kernels as the decision core calls them (module attributes, looked up per call)
     timed(solver, "solve_and_kick", "kernel: solve and kick table (solver.solve_and_kick)")
-    timed(kernels, "position_robot", "kernel: eq. 19 (kernels.position_robot)")
-    timed(kernels, "aligned_q", "kernel: lining-up price (kernels.aligned_q)")
+    timed(position_kernels, "position_robot", "kernel: eq. 19 (position_kernels.position_robot)")
+    timed(kick_kernels, "aligned_q", "kernel: lining-up price (kick_kernels.aligned_q)")
     timed(decision, "decide", "decide (everything below the situation)")
     timed(mdp, "situation_of", "situation from the perception (mdp.situation_of)")
     timed(mdp, "go_to", "go-to skill of the mdp team's positioning robots")
