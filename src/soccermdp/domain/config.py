@@ -123,6 +123,11 @@ class DecisionParams:
     #: nothing to weigh and keeps every positioning robot where it is; True makes them
     #: position for the best in-field kicks instead (docs/model.md).  False: MODEL.md.
     support_when_flat: bool = False
+    #: Our kicks whose ideal target lies in our own penalty area are worth the value there for
+    #: the opponents (they play the ball next): our goalie guards and clears, it does not take a
+    #: pass and play on as the MDP's nearest-robot race assumes (docs/model.md, "Passes into our
+    #: own penalty area").  False: MODEL.md.
+    own_box_theirs: bool = False
 
     def __post_init__(self) -> None:
         _finite_positive("cell", self.cell)

@@ -23,6 +23,7 @@ from soccermdp.domain.kicking import (
     evaluate_kicks,
     kick_evaluation,
     kick_set,
+    own_box_theirs,
 )
 from soccermdp.domain.mdp import BallControlValue
 from soccermdp.domain.positioning import PositioningChoice, position_in_team, reach
@@ -87,6 +88,8 @@ def decide(
         kicks = evaluate_kicks(f, params, value, situation.ball, own_xy, opp_xy, own_b, opp_b)
         z = kicks.ball
         d_own, d_opp = kernels.nearest(own_xy, z.x, z.y), kernels.nearest(opp_xy, z.x, z.y)
+    if params.own_box_theirs:  # passes to our goalie are theirs (before lining up is priced)
+        kicks = own_box_theirs(kicks, value, f)
     ball = kicks.ball  # clamped onto the field
     roles = assign_roles(situation.own, ball, *(keep_kicker or (None, 0.0)))
     p_now, _ = kernels.split(d_own, d_opp)

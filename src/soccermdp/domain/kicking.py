@@ -134,6 +134,33 @@ def aligned(
     )
 
 
+def own_box_theirs(ev: KickEvaluation, value: BallControlValue, field: FieldSpec) -> KickEvaluation:
+    """``ev`` with our kicks into our own penalty area worth V(target, 1): they play it next.
+
+    The penalty area is the one the goalie skill clears from (0.1 L deep, goal width + 1.6 m
+    wide, :func:`~soccermdp.domain.skills.areas.own_penalty_area`).  MODEL.md gives a kick
+    there to whoever is nearest, usually our goalie; but the goalie only guards, and comes out
+    to clear a ball within 1.2 m after lining it up, so a pass to it is a ball the nearest
+    opponent can reach first (docs/model.md, "Passes into our own penalty area").  Only kicks
+    that stay in the field change; the opponents' kicks (q_them) are unchanged.
+    """
+    hx = field.half_length
+    front = -hx + 0.1 * field.length
+    half_w = min(field.half_width, 0.5 * field.goal_width + 0.8)
+    t = ev.targets
+    inside = (ev.outcomes == int(Outcome.FIELD)) & (t[:, 0] <= front) & (np.abs(t[:, 1]) <= half_w)
+    if not inside.any():
+        return ev
+    q_us = ev.q_us.copy()
+    for k in np.flatnonzero(inside).tolist():  # a few kicks of the 96, not cells
+        q_us[k] = value.at(t.item(k, 0), t.item(k, 1), 1)
+    best = kick_kernels.extreme_kicks(q_us, ev.q_them, ev.distances)[0]
+    q_us.setflags(write=False)
+    return _new_evaluation(
+        ev.ball, ev.angles, ev.distances, ev.targets, q_us, ev.q_them, ev.outcomes, best, ev.worst
+    )
+
+
 def clamp_ball(field: FieldSpec, ball: Point) -> Point:
     """A ball seen off the field is decided for at the nearest point on the field."""
     hx, hy = 0.5 * field.length, 0.5 * field.width

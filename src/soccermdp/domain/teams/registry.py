@@ -149,6 +149,12 @@ _TEAMS: tuple[TeamSpec, ...] = (
         mdp_variant(MdpVariant(), SUPPORT),
     ),
     TeamSpec(
+        "mdp-nobox",
+        "mdp-support whose kicks into its own penalty area are valued as the opponents' ball there:"
+        " the goalie guards and clears, it does not take passes (session 8; docs/model.md)",
+        mdp_variant(MdpVariant(), {**SUPPORT, "own_box_theirs": True}),
+    ),
+    TeamSpec(
         "mdp-keeper",
         "mdp-support whose goalie guards like B-Human's: on the bisector of the posts' angle at the"
         " ball, as far out as covers it with its reach",
@@ -307,7 +313,7 @@ def _sweep(name: str) -> TeamSpec:
 #: Stable names for registered teams.  ``best`` always names the strongest team: the one whose
 #: final, held-out measurement in docs/results.md is best (docs/teams.md, "The team to use");
 #: a results file records the alias and the soccermdp version, which pins what it named.
-ALIASES: dict[str, str] = {"best": "mdp-support"}
+ALIASES: dict[str, str] = {"best": "mdp-nobox"}
 
 
 def list_aliases() -> list[TeamSpec]:
