@@ -181,7 +181,82 @@ def test_players_without_the_ball_take_their_formation_slots() -> None:
         assert ann.positioning_target == spots[n - 3]
 
 
+def reference_linspace(length: float, n: int) -> np.ndarray:
+    """``np.linspace(0.0, length, n)`` for n >= 2 by numpy's own steps: what the compiled
+    course margin computes per point (helios' ``_linspace`` until session 8 of issue 16)."""
+    div = n - 1
+    step = length / div
+    y = np.arange(n, dtype=np.float64)
+    if step == 0.0:  # numpy's branch for a zero step
+        y /= div
+        y *= length
+    else:
+        y *= step
+    y += 0.0
+    y[-1] = length
+    return y
+
+
+def reference_course_margin(
+    ball: Point, target: Point, distance: float, opponents: np.ndarray, controls: np.ndarray,
+    speed: float, deceleration: float, step: float,
+) -> float:
+    """The numpy course margin the compiled one replaced (issue 16, session 8), kept as its reference."""
+    if opponents.shape[0] == 0:
+        return math.inf
+    length = math.hypot(target.x - ball.x, target.y - ball.y)
+    n = max(2, math.ceil(length / step) + 1)
+    s = reference_linspace(length, n)
+    ux, uy = (target.x - ball.x) / max(length, 1e-9), (target.y - ball.y) / max(length, 1e-9)
+    px, py = ball.x + s * ux, ball.y + s * uy
+    t_ball = roll_times(distance, s, deceleration)
+    d = np.hypot(px[None, :] - opponents[:, 0][:, None], py[None, :] - opponents[:, 1][:, None])
+    t_opp = np.maximum(d - controls[:, None], 0.0) / speed
+    return float(np.minimum.reduce(t_opp - t_ball[None, :], axis=None))
+
+
 @settings(max_examples=300, deadline=None)
 @given(st.floats(0.0, 20.0) | st.sampled_from([0.0, 5e-324, 1e-300, 1e-9]), st.integers(2, 250))
 def test_course_points_are_numpys_linspace_bit_for_bit(length: float, n: int) -> None:
-    assert helios._linspace(length, n).tobytes() == np.linspace(0.0, length, n).tobytes()
+    assert reference_linspace(length, n).tobytes() == np.linspace(0.0, length, n).tobytes()
+
+
+_coord = st.floats(-5.0, 5.0, allow_nan=False, allow_infinity=False)
+
+
+@settings(max_examples=1500, deadline=None)
+@given(
+    st.tuples(_coord, _coord),
+    st.tuples(_coord, _coord) | st.just((0.25, -0.5)),
+    st.floats(0.0, 6.0) | st.sampled_from([0.0, 0.75, 1.5, 3.0]),
+    st.lists(st.tuples(_coord, _coord, st.floats(0.0, 0.4)), min_size=1, max_size=8),
+    st.sampled_from([0.1, 0.05, 0.37]),
+    st.sampled_from([0.2, 0.31]),
+)
+def test_compiled_course_margin_is_the_numpy_one_bit_for_bit(
+    ball: tuple[float, float], target: tuple[float, float], distance: float,
+    opps: list[tuple[float, float, float]], step: float, speed: float,
+) -> None:
+    o = np.array([(x, y) for x, y, _ in opps], dtype=np.float64)
+    controls = np.array([c for _, _, c in opps], dtype=np.float64)
+    b, t = Point(*ball), Point(*target)
+    for tt in (t, b):  # a course of length 0 too
+        got = course_margin(b, tt, distance, o, controls, speed, 0.5, step)
+        want = reference_course_margin(b, tt, distance, o, controls, speed, 0.5, step)
+        assert np.float64(got).tobytes() == np.float64(want).tobytes()
+
+
+def test_compiled_course_margin_on_recorded_courses() -> None:
+    """Courses as a 7 v 7 holder rates them: the same margins, bit for bit."""
+    rng = np.random.default_rng(16)
+    field = PRESETS["spl2023"].field
+    for _ in range(3000):
+        n_opp = int(rng.integers(1, 8))
+        o = rng.uniform((-field.half_length, -field.half_width), (field.half_length, field.half_width), (n_opp, 2))
+        controls = rng.choice([0.16, 0.25], n_opp)
+        b = Point(*rng.uniform((-4.5, -3.0), (4.5, 3.0)).tolist())
+        t = Point(*rng.uniform((-4.5, -3.0), (4.5, 3.0)).tolist())
+        d = float(rng.choice([0.75, 1.5, 3.0, 4.5]))
+        got = course_margin(b, t, d, o, controls, 0.2, 0.5, 0.1)
+        want = reference_course_margin(b, t, d, o, controls, 0.2, 0.5, 0.1)
+        assert np.float64(got).tobytes() == np.float64(want).tobytes()

@@ -38,6 +38,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from soccermdp.domain.config import FieldSpec, Preset
 from soccermdp.domain.frame import Point
@@ -154,43 +155,65 @@ def course_margin(
 
     The path runs from ``ball`` to ``target`` (the ball rolls ``distance``);
     opponents walk straight at ``speed`` and control the ball within ``controls``.
+    Path points are ``np.linspace(0, length, n)``, ``n = max(2, ceil(length / step) + 1)``;
+    the ball's times are :func:`roll_times`'.  Compiled (:func:`_course_margin`): the same
+    arithmetic as the numpy expression it replaced, bit for bit (its reference lives in
+    tests/domain/teams/test_helios.py).
     """
     if opponents.shape[0] == 0:
         return math.inf
-    length = math.hypot(target.x - ball.x, target.y - ball.y)
+    length = math.hypot(target.x - ball.x, target.y - ball.y)  # Python's hypot, not libm's
     n = max(2, math.ceil(length / step) + 1)
-    s = _linspace(length, n)
-    ux, uy = (target.x - ball.x) / max(length, 1e-9), (target.y - ball.y) / max(length, 1e-9)
-    px, py = ball.x + s * ux, ball.y + s * uy
-    t_ball = roll_times(distance, s, deceleration)
-    d = np.hypot(px[None, :] - opponents[:, 0][:, None], py[None, :] - opponents[:, 1][:, None])
-    t_opp = np.maximum(d - controls[:, None], 0.0) / speed
-    return float(_min(t_opp - t_ball[None, :], axis=None))
+    return float(
+        _course_margin(ball.x, ball.y, target.x, target.y, length, n, distance, opponents, controls, speed, deceleration)
+    )
 
 
-#: ndarray.min's reduction, called without its Python wrapper (the same ufunc reduce).
-_min = np.minimum.reduce
+@njit(cache=True)
+def _np_max(a: float, b: float) -> float:  # pragma: no cover - compiled
+    """``np.maximum(a, b)`` of two floats (NaN propagates, as numpy's does)."""
+    return a if (a >= b or a != a) else b
 
 
-def _linspace(length: float, n: int) -> FloatArray:
-    """``np.linspace(0.0, length, n)`` for n >= 2, bit for bit (numpy's own steps, without
-    its argument handling; tests/domain/teams/test_helios.py checks it against numpy).
+@njit(cache=True)
+def _course_margin(
+    bx: float, by: float, tx: float, ty: float, length: float, n: int, distance: float,
+    opponents: FloatArray, controls: FloatArray, speed: float, deceleration: float,
+) -> float:  # pragma: no cover - compiled
+    """:func:`course_margin` for at least one opponent, the course's ``length`` (Python's
+    ``math.hypot``, which is not libm's) and ``n`` points given: the numpy version's every
+    operation, in its order, one path point and one opponent at a time (no temporaries).
 
-    Kept because it earns its keep (issue 16, measured 2026-12-21): linspace and the min's
-    wrapper were a fifth of a helios v helios match at 7 v 7 (course_margin runs for every
-    course the holder rates, every think).
+    Kept because it earns its keep (issue 16, session 8, 2026-12-22): the numpy version
+    (a dozen temporaries per rated course, every course the holder rates, every think) was
+    a quarter of a helios v helios match at 7 v 7.
     """
     div = n - 1
-    step = length / div
-    y = np.arange(n, dtype=np.float64)
-    if step == 0.0:  # numpy's branch for a zero (or denormal) step
-        y /= div
-        y *= length
-    else:
-        y *= step
-    y += 0.0
-    y[-1] = length
-    return y
+    step_s = length / div  # _linspace(length, n), numpy's own steps
+    ux = (tx - bx) / max(length, 1e-9)
+    uy = (ty - by) / max(length, 1e-9)
+    v0 = math.sqrt(2.0 * deceleration * distance)  # roll_times
+    c2 = 2.0 * deceleration
+    best = math.inf
+    for i in range(n):
+        if i == div:
+            s = length
+        elif step_s == 0.0:
+            s = (i / div) * length + 0.0
+        else:
+            s = i * step_s + 0.0
+        px = bx + s * ux
+        py = by + s * uy
+        along = s if s <= distance or s != s else distance  # np.minimum(along, distance)
+        disc = _np_max(v0 * v0 - c2 * along, 0.0)
+        t_ball = (v0 - math.sqrt(disc)) / deceleration
+        for k in range(opponents.shape[0]):
+            d = math.hypot(px - opponents[k, 0], py - opponents[k, 1])
+            t_opp = _np_max(d - controls[k], 0.0) / speed
+            m = t_opp - t_ball
+            if m < best or m != m:  # a NaN, once met, stays: numpy's minimum propagates it
+                best = m
+    return best
 
 
 @dataclass(frozen=True, slots=True)
