@@ -11,7 +11,6 @@ from hypothesis import strategies as st
 
 from soccermdp.domain.config import PRESETS
 from soccermdp.domain.frame import Point, Pose
-from soccermdp.domain.teams import helios
 from soccermdp.domain.teams.formation_table import FormationTable
 from soccermdp.domain.teams.helios import (
     _MIRROR,
@@ -252,7 +251,8 @@ def test_compiled_course_margin_on_recorded_courses() -> None:
     field = PRESETS["spl2023"].field
     for _ in range(3000):
         n_opp = int(rng.integers(1, 8))
-        o = rng.uniform((-field.half_length, -field.half_width), (field.half_length, field.half_width), (n_opp, 2))
+        hx, hy = field.half_length, field.half_width
+        o = rng.uniform((-hx, -hy), (hx, hy), (n_opp, 2))
         controls = rng.choice([0.16, 0.25], n_opp)
         b = Point(*rng.uniform((-4.5, -3.0), (4.5, 3.0)).tolist())
         t = Point(*rng.uniform((-4.5, -3.0), (4.5, 3.0)).tolist())

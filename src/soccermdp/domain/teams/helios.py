@@ -165,7 +165,9 @@ def course_margin(
     length = math.hypot(target.x - ball.x, target.y - ball.y)  # Python's hypot, not libm's
     n = max(2, math.ceil(length / step) + 1)
     return float(
-        _course_margin(ball.x, ball.y, target.x, target.y, length, n, distance, opponents, controls, speed, deceleration)
+        _course_margin(
+            ball.x, ball.y, target.x, target.y, length, n, distance, opponents, controls, speed, deceleration
+        )
     )
 
 
