@@ -188,7 +188,8 @@ def test_goalie_brain_walks_to_its_guard_pose() -> None:
 def _reference_spot(
     field: FieldSpec, ball: Point, base: Point, opponents: np.ndarray, max_kick: float
 ) -> Point:
-    """best_forward_spot as it was before issue 16's speed change (meshgrid and linspace)."""
+    """best_forward_spot as it was before issue 16's speed changes (meshgrid and linspace; numpy
+    throughout, compiled since session 8): the reference the compiled spot is checked against."""
     offsets = np.linspace(-0.75, 0.75, 7)
     gx, gy = np.meshgrid(base.x + offsets, base.y + offsets, indexing="ij")
     pts = np.column_stack((gx.ravel(), gy.ravel()))
@@ -208,10 +209,26 @@ def _reference_spot(
 def test_the_forward_spot_is_the_reference_one_bit_for_bit() -> None:
     field = preset("spl2023").field
     rng = np.random.default_rng(16)
-    for _ in range(500):
+    for _ in range(4000):
         opponents = rng.uniform(-5.0, 5.0, (int(rng.integers(0, 8)), 2))
         ball, base = Point(*rng.uniform(-5.0, 5.0, 2)), Point(*rng.uniform(-5.5, 5.5, 2))
         kick = float(rng.choice([2.0, 4.5, 6.0]))
         got = best_forward_spot(field, ball, base, opponents, kick)
         want = _reference_spot(field, ball, base, opponents, kick)
         assert (got.x, got.y) == (want.x, want.y)
+
+
+def test_the_forward_spot_is_the_reference_one_on_degenerate_courses() -> None:
+    """The ball on a spot (a course of length 0), opponents on the ball and on spots."""
+    field = preset("spl2023").field
+    for base in (Point(0.0, 0.0), Point(1.25, -0.5), Point(4.4, 2.9), Point(-4.5, -3.0)):
+        for ball in (base, Point(base.x + 0.25, base.y - 0.5), Point(0.0, 0.0)):
+            for opponents in (
+                np.zeros((0, 2)),
+                np.array([[ball.x, ball.y]]),
+                np.array([[base.x, base.y], [ball.x, ball.y]]),
+            ):
+                for kick in (2.0, 4.5):
+                    got = best_forward_spot(field, ball, base, opponents, kick)
+                    want = _reference_spot(field, ball, base, opponents, kick)
+                    assert (got.x, got.y) == (want.x, want.y)

@@ -42,6 +42,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from scipy.optimize import linear_sum_assignment
 
 from soccermdp.domain.config import FieldSpec, Preset
@@ -54,7 +55,7 @@ from soccermdp.domain.skills.goto import go_to
 from soccermdp.domain.skills.kick import approach_and_kick
 from soccermdp.domain.teams.aim import Commitment, forward_directions, long_ball
 from soccermdp.domain.teams.base import TeamBrain, is_goalie
-from soccermdp.domain.teams.passing import FloatArray, path_free
+from soccermdp.domain.teams.passing import BLOCK_BASE, SOFTNESS, SPEED_RATIO, FloatArray, path_free
 from soccermdp.domain.teams.sectors import Sector, free_sectors
 from soccermdp.domain.teams.squad import by_distance, face_ball_at, field_players, on_field, opponents_xy
 from soccermdp.domain.teams.striker import ideal_target
@@ -269,7 +270,8 @@ def role_targets(
     return out
 
 
-#: The offsets (m) of best_forward_spot's 7 x 7 grid round its base: 0.25 m apart.
+#: The offsets (m) of best_forward_spot's 7 x 7 grid round its base: 0.25 m apart
+#: (``np.linspace(-0.75, 0.75, 7)``).
 _SPOTS = np.linspace(-0.75, 0.75, 7)
 _SPOTS.setflags(write=False)
 
@@ -277,26 +279,83 @@ _SPOTS.setflags(write=False)
 def best_forward_spot(
     field: FieldSpec, ball: Point, base: Point, opponents: FloatArray, max_kick: float
 ) -> Point:
-    """Forward.cpp's rating, on a 7 x 7 grid (0.25 m) round the base: near base x pass x goal angle."""
-    # The grid as meshgrid(base.x + offsets, base.y + offsets, indexing="ij"), raveled: row
-    # i * 7 + j is (base.x + offsets[i], base.y + offsets[j]), the same sums, written into one
-    # array. Kept because it earns its keep (issue 16, measured 2026-12-21): meshgrid, its
-    # broadcasting and linspace were a sixth of a bhuman v bhuman match at 7 v 7.
-    pts = np.empty((_SPOTS.size * _SPOTS.size, 2))
-    grid = pts.reshape(_SPOTS.size, _SPOTS.size, 2)  # a view of pts
-    grid[:, :, 0] = (base.x + _SPOTS)[:, None]
-    grid[:, :, 1] = base.y + _SPOTS
+    """Forward.cpp's rating, on a 7 x 7 grid (0.25 m) round the base: near base x pass x goal angle.
+
+    Spot ``i * 7 + j`` is (base.x + offsets[i], base.y + offsets[j]), clipped 0.3 m inside
+    the field; its rating is ``near * arrive * (0.2 + goal)`` with ``near`` a Gaussian of the
+    distance to the base (sd 0.5 m), ``arrive`` :func:`~soccermdp.domain.teams.passing.path_free`
+    from the ball, ``goal`` the goal's opening angle over 40 degrees (at most 1) times the
+    shot's reach; the first best spot wins.  Compiled (:func:`_forward_spot`): the numpy
+    version's arithmetic, bit for bit (its reference is in tests/domain/teams/test_bhuman.py).
+    """
     hx, hy, hg = field.half_length, field.half_width, 0.5 * field.goal_width
-    pts[:, 0] = np.clip(pts[:, 0], -hx + 0.3, hx - 0.3)
-    pts[:, 1] = np.clip(pts[:, 1], -hy + 0.3, hy - 0.3)
-    near = np.exp(-0.5 * ((pts[:, 0] - base.x) ** 2 + (pts[:, 1] - base.y) ** 2) / 0.5**2)
-    arrive = path_free(ball.x, ball.y, pts, opponents)
-    angle = np.arctan2(hg - pts[:, 1], hx - pts[:, 0]) - np.arctan2(-hg - pts[:, 1], hx - pts[:, 0])
-    d = np.hypot(hx - pts[:, 0], pts[:, 1])
-    reach = np.clip((1.1 * max_kick - d) / (0.5 * max_kick), 0.1, 1.0)
-    goal = np.clip(angle / math.radians(40.0), 0.0, 1.0) * reach
-    k = int(np.argmax(near * arrive * (0.2 + goal)))
-    return Point(float(pts[k, 0]), float(pts[k, 1]))
+    x, y = _forward_spot(
+        ball.x, ball.y, base.x, base.y, _SPOTS, np.ascontiguousarray(opponents, dtype=np.float64),
+        -hx + 0.3, hx - 0.3, -hy + 0.3, hy - 0.3, hx, hg, 1.1 * max_kick, 0.5 * max_kick, math.radians(40.0),
+    )
+    return Point(x, y)
+
+
+@njit(cache=True)
+def _clip(a: float, lo: float, hi: float) -> float:  # pragma: no cover - compiled
+    """``np.clip`` of one float, as numpy's loop computes it: ``min(max(a, lo), hi)`` where max
+    is ``a > lo ? a : lo`` and min ``r < hi ? r : hi``, a NaN kept."""
+    r = a if (a != a or a > lo) else lo
+    return r if (r != r or r < hi) else hi
+
+
+@njit(cache=True)
+def _forward_spot(
+    bx: float, by: float, base_x: float, base_y: float, offsets: FloatArray, opponents: FloatArray,
+    lo_x: float, hi_x: float, lo_y: float, hi_y: float, hx: float, hg: float, reach_top: float,
+    reach_span: float, full_angle: float,
+) -> tuple[float, float]:  # pragma: no cover - compiled
+    """:func:`best_forward_spot`'s spot: every numpy operation of the version it replaced, in
+    its order, one spot at a time (``path_free``'s product over the opponents in their order,
+    argmax's first maximum; a NaN rating would win as numpy's argmax has it).
+
+    Kept because it earns its keep (issue 16, session 8, 2026-12-22): the numpy version
+    (path_free's (49, n) temporaries, four clips through numpy's Python wrapper) was a
+    quarter of a bhuman v bhuman match at 7 v 7.
+    """
+    m = offsets.shape[0]
+    best_k = -1
+    best = 0.0
+    best_x = 0.0
+    best_y = 0.0
+    n_opp = opponents.shape[0]
+    for i in range(m):
+        for j in range(m):
+            x = _clip(base_x + offsets[i], lo_x, hi_x)
+            y = _clip(base_y + offsets[j], lo_y, hi_y)
+            dx = x - base_x
+            dy = y - base_y
+            near = math.exp(-0.5 * (dx * dx + dy * dy) / 0.25)
+            # passing.path_free from the ball to (x, y)
+            vx = x - bx
+            vy = y - by
+            length = math.sqrt(vx * vx + vy * vy)
+            safe = length if length > 0.0 else 1.0
+            ux = vx / safe
+            uy = vy / safe
+            arrive = 1.0
+            for k in range(n_opp):
+                ox = opponents[k, 0] - bx
+                oy = opponents[k, 1] - by
+                along = _clip(ox * ux + oy * uy, 0.0, length)
+                ex = ox - along * ux
+                ey = oy - along * uy
+                d = math.sqrt(ex * ex + ey * ey)
+                z = (d - (BLOCK_BASE + SPEED_RATIO * along)) / SOFTNESS
+                p = 1.0 / (1.0 + math.exp(-_clip(z, -50.0, 50.0)))
+                arrive = p if k == 0 else arrive * p
+            angle = math.atan2(hg - y, hx - x) - math.atan2(-hg - y, hx - x)
+            reach = _clip((reach_top - math.hypot(hx - x, y)) / reach_span, 0.1, 1.0)
+            goal = _clip(angle / full_angle, 0.0, 1.0) * reach
+            score = near * arrive * (0.2 + goal)
+            if best_k < 0 or score > best or (score != score and best == best):
+                best_k, best, best_x, best_y = i * m + j, score, x, y
+    return best_x, best_y
 
 
 class BHumanBrain(TeamBrain):
