@@ -9,9 +9,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from soccermdp.domain.decision import decide
-from soccermdp.domain.frame import Point
+from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.positioning import reach
-from soccermdp.domain.roles import Role, assign_roles
+from soccermdp.domain.roles import Role, Roles, assign_roles
+from soccermdp.domain.situation import RobotState
 from soccermdp.errors import InputError
 from tests import strategies as strat
 from tests.domain import reference as ref
@@ -195,3 +196,67 @@ def test_the_previous_kicker_stays_kicker_within_the_margin_only() -> None:
     assert assign_roles(own, ball, keep=9, margin=5.0).kicker.id == 2  # type: ignore[union-attr]  # unknown id
     kept = assign_roles(own, ball, keep=3, margin=0.15)
     assert [r.id for r in kept.positioning] == [2, 4]
+
+
+def previous_assign_roles(
+    own: tuple[RobotState, ...], ball: Point, keep: int | None = None, margin: float = 0.0
+) -> Roles:
+    """assign_roles as it was before issue 16's session 8 (tuples of (distance, id)), its reference."""
+    by_id: dict[int, Role] = {}
+    field_players: list[RobotState] = []
+    goalie: RobotState | None = None
+    for r in own:
+        if r.penalised:
+            by_id[r.id] = Role.PENALISED
+        elif r.goalie:
+            by_id[r.id] = Role.GOALIE
+            goalie = r
+        else:
+            field_players.append(r)
+    if not field_players:
+        if goalie is None:
+            return Roles(by_id, None, ())
+        return Roles(by_id, goalie, ())
+    bx, by = ball.x, ball.y
+    kicker = field_players[0]
+    best = (math.hypot(kicker.pose.x - bx, kicker.pose.y - by), kicker.id)
+    for r in field_players[1:]:
+        key = (math.hypot(r.pose.x - bx, r.pose.y - by), r.id)
+        if key < best:
+            kicker, best = r, key
+    if keep is not None and keep != kicker.id:
+        for r in field_players:
+            if r.id == keep and math.hypot(r.pose.x - bx, r.pose.y - by) <= best[0] + margin:
+                kicker = r
+                break
+    by_id[kicker.id] = Role.KICKER
+    positioning = tuple([r for r in field_players if r is not kicker])
+    for r in positioning:
+        by_id[r.id] = Role.POSITIONING
+    return Roles(by_id, kicker, positioning)
+
+
+_grid_coord = st.sampled_from([-1.0, -0.5, 0.0, 0.5, 1.0]) | st.floats(-3.0, 3.0)
+
+
+@settings(max_examples=600, deadline=None)
+@given(
+    st.lists(
+        st.tuples(st.integers(0, 9), _grid_coord, _grid_coord, st.booleans(), st.booleans()),
+        min_size=0, max_size=8, unique_by=lambda t: t[0],
+    ),
+    st.tuples(_grid_coord, _grid_coord),
+    st.none() | st.integers(0, 9),
+    st.sampled_from([0.0, 0.25, 1.0]),
+)
+def test_roles_are_the_previous_implementations_exactly(
+    robots: list[tuple[int, float, float, bool, bool]], ball: tuple[float, float], keep: int | None,
+    margin: float,
+) -> None:
+    own = tuple(RobotState(i, Pose(x, y), goalie=g, penalised=p) for i, x, y, g, p in robots)
+    got = assign_roles(own, Point(*ball), keep, margin)
+    want = previous_assign_roles(own, Point(*ball), keep, margin)
+    assert list(got.by_id.items()) == list(want.by_id.items())  # the same order too
+    assert got.kicker is want.kicker
+    assert got.positioning == want.positioning
+    assert all(a is b for a, b in zip(got.positioning, want.positioning, strict=True))

@@ -7,6 +7,7 @@ previous solution (same fixed point, fewer sweeps).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -19,6 +20,7 @@ from soccermdp.domain.grid import Grid, grid_for
 from soccermdp.domain.kicking import (
     KickEvaluation,
     aligned,
+    aligned_at,
     clamp_ball,
     evaluate_kicks,
     kick_evaluation,
@@ -77,8 +79,9 @@ def decide(
     c = _constants(f, params)
     grid = c[0]
     own_xy, opp_xy = situation.own_xy, situation.opp_xy
+    theirs: float | None = None  # V(ball, 1), when the compiled solve gave it
     if not params.blocking and not params.scatter:  # the paper's kicks: one compiled call
-        value, kicks, d_own, d_opp = _solve_and_kick(situation, grid, start, c)
+        value, kicks, d_own, d_opp, p_now, theirs = _solve_and_kick(situation, grid, start, c)
     else:
         value = mdp.solve(grid, own_xy, opp_xy, params.gamma, start)
         own_b = opp_b = None
@@ -87,27 +90,42 @@ def decide(
         kicks = evaluate_kicks(f, params, value, situation.ball, own_xy, opp_xy, own_b, opp_b)
         z = kicks.ball
         d_own, d_opp = kernels.nearest(own_xy, z.x, z.y), kernels.nearest(opp_xy, z.x, z.y)
+        p_now, _ = kernels.split(d_own, d_opp)
     ball = kicks.ball  # clamped onto the field
     roles = assign_roles(situation.own, ball, *(keep_kicker or (None, 0.0)))
-    p_now, _ = kernels.split(d_own, d_opp)
-    if params.align_time > 0.0 and roles.kicker is not None:  # our kicks as our kicker can take them
-        at = roles.kicker.pose.point
-        kicks = aligned(kicks, value, at, d_opp / situation.robot_speed, params.align_time)
+    kicker = roles.kicker
+    if params.align_time > 0.0 and kicker is not None:  # our kicks as our kicker can take them
+        t_opp = d_opp / situation.robot_speed
+        if theirs is None:
+            kicks = aligned(kicks, value, kicker.pose.point, t_opp, params.align_time)
+        elif math.isfinite(t_opp):  # else nobody races (aligned's own test)
+            kicks = aligned_at(kicks, theirs, kicker.pose, t_opp, params.align_time)
     positioning: dict[int, PositioningChoice] = {}
-    if roles.kicker is not None and roles.positioning:
-        kicker = roles.kicker
-        d_kick = kicker.pose.point.distance_to(ball)
+    if kicker is not None and roles.positioning:
+        kp = kicker.pose
+        d_kick = math.hypot(kp.x - ball.x, kp.y - ball.y)  # Point.distance_to
         kicker_speed = situation.speed_of(kicker)
-        on_field = [r.id for r in situation.own if not r.penalised]  # own_xy's rows
         weight = float(p_now) if params.opponent_term else 1.0
         for r in roles.positioning:
             if positioning_for is not None and r.id != positioning_for:
                 continue
             rho = reach(d_kick, d_opp, situation.speed_of(r), kicker_speed, params.min_reach)
             positioning[r.id] = position_in_team(
-                f, value, kicks, own_xy, on_field.index(r.id), rho, weight, opp_xy, params.support_when_flat
+                f, value, kicks, own_xy, _row(situation.own, r.id), rho, weight, opp_xy,
+                params.support_when_flat,
             )
     return _decision(situation, roles, value, kicks, positioning, float(p_now))
+
+
+def _row(own: tuple[RobotState, ...], robot: int) -> int:
+    """The row of ``own_xy`` (the own robots not penalised, in order) that holds ``robot``."""
+    k = 0
+    for r in own:
+        if r.id == robot:
+            return k
+        if not r.penalised:
+            k += 1
+    raise ValueError(robot)  # pragma: no cover - positioning robots are in own
 
 
 def goalie_xy(team: tuple[RobotState, ...]) -> np.ndarray:
@@ -146,17 +164,17 @@ def _constants(f: FieldSpec, params: DecisionParams) -> _Constants:
 
 def _solve_and_kick(
     situation: Situation, grid: Grid, start: BallControlValue | None, c: _Constants | None = None
-) -> tuple[BallControlValue, KickEvaluation, float, float]:
-    """``mdp.solve``, ``evaluate_kicks`` and both teams' distances to the ball, in one
-    compiled call (:func:`soccermdp.domain.solver.solve_and_kick`): the same numbers as
-    the three separate steps, with less call overhead (tests/domain/test_decision.py)."""
+) -> tuple[BallControlValue, KickEvaluation, float, float, float, float]:
+    """``mdp.solve``, ``evaluate_kicks``, both teams' distances to the ball, p_own there and
+    V(ball, 1), in one compiled call (:func:`soccermdp.domain.solver.solve_and_kick`): the
+    same numbers as the separate steps, with less call overhead (tests/domain/test_decision.py)."""
     params = situation.params
     z = clamp_ball(situation.field, situation.ball)
     if c is None:
         c = _constants(situation.field, params)
     _, kicks, sweeps = c
     work = mdp.start_arrays(grid, start)
-    done, passes, residual, targets, q_us, q_them, outcomes, best, worst, d_own, d_opp = (
+    (done, passes, residual, targets, q_us, q_them, outcomes, best, worst, d_own, d_opp, p_now, theirs) = (
         solver.solve_and_kick(
             situation.own_xy, situation.opp_xy, grid.arrays, sweeps, work, z.x, z.y, kicks,
         )
@@ -164,7 +182,7 @@ def _solve_and_kick(
     value = mdp.value_of(grid, *work, done, residual, passes)
     angles, dists = kicks
     evaluation = kick_evaluation(z, angles, dists, targets, q_us, q_them, outcomes, best, worst)
-    return value, evaluation, d_own, d_opp
+    return value, evaluation, d_own, d_opp, p_now, theirs
 
 
 class DecisionMaker:

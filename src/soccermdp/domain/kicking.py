@@ -17,7 +17,7 @@ import numpy as np
 from soccermdp.domain import kick_kernels
 from soccermdp.domain.config import DecisionParams, FieldSpec
 from soccermdp.domain.fastnew import maker
-from soccermdp.domain.frame import Point
+from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.mdp import BallControlValue
 from soccermdp.domain.outcome import Outcome as Outcome  # re-exported: positioning reads it here
 
@@ -123,8 +123,16 @@ def aligned(
     z = ev.ball
     if align_time <= 0.0 or not math.isfinite(t_opp):  # no cost, or nobody to race
         return ev
+    return aligned_at(ev, value.at(z.x, z.y, 1), kicker, t_opp, align_time)
+
+
+def aligned_at(
+    ev: KickEvaluation, theirs: float, kicker: Point | Pose, t_opp: float, align_time: float
+) -> KickEvaluation:
+    """:func:`aligned` with the opponents' value at the ball, ``theirs`` = V(ball, 1), given
+    (the decision's compiled solve returns it), for ``align_time > 0`` and a finite ``t_opp``."""
+    z = ev.ball
     phi = math.atan2(z.y - kicker.y, z.x - kicker.x)
-    theirs = value.at(z.x, z.y, 1)
     q_us, best = kick_kernels.aligned_q(
         ev.q_us, ev.q_them, (ev.angles, ev.distances), phi, t_opp, align_time, theirs
     )

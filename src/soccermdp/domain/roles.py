@@ -10,6 +10,7 @@ import math
 from dataclasses import dataclass
 from enum import Enum
 
+from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point
 from soccermdp.domain.situation import RobotState
 
@@ -47,6 +48,10 @@ def assign_roles(
     by_id: dict[int, Role] = {}
     field_players: list[RobotState] = []
     goalie: RobotState | None = None
+    bx, by = ball.x, ball.y
+    hypot = math.hypot
+    kicker: RobotState | None = None
+    best, best_id = 0.0, 0
     for r in own:
         if r.penalised:
             by_id[r.id] = Role.PENALISED
@@ -55,24 +60,24 @@ def assign_roles(
             goalie = r
         else:
             field_players.append(r)
-    if not field_players:
-        if goalie is None:
-            return Roles(by_id, None, ())
-        return Roles(by_id, goalie, ())
-    bx, by = ball.x, ball.y
-    kicker = field_players[0]
-    best = (math.hypot(kicker.pose.x - bx, kicker.pose.y - by), kicker.id)
-    for r in field_players[1:]:  # the min of (distance, id): a plain loop, no key function
-        key = (math.hypot(r.pose.x - bx, r.pose.y - by), r.id)
-        if key < best:
-            kicker, best = r, key
+            p = r.pose
+            d = hypot(p.x - bx, p.y - by)
+            # the min of (distance, id) in one pass, as the tuples compare (no tuples built)
+            if kicker is None or d < best or (d == best and r.id < best_id):
+                kicker, best, best_id = r, d, r.id
+    if kicker is None:
+        return _roles(by_id, goalie, ())
     if keep is not None and keep != kicker.id:
         for r in field_players:
-            if r.id == keep and math.hypot(r.pose.x - bx, r.pose.y - by) <= best[0] + margin:
+            if r.id == keep and hypot(r.pose.x - bx, r.pose.y - by) <= best + margin:
                 kicker = r
                 break
     by_id[kicker.id] = Role.KICKER
     positioning = tuple([r for r in field_players if r is not kicker])
     for r in positioning:
         by_id[r.id] = Role.POSITIONING
-    return Roles(by_id, kicker, positioning)
+    return _roles(by_id, kicker, positioning)
+
+
+#: Roles(by_id, kicker, positioning), built faster (fastnew): one a decision.
+_roles = maker(Roles)

@@ -43,7 +43,7 @@ import numpy as np
 from numba import njit, types
 from numba.extending import overload
 
-from soccermdp.domain.kernels import GridArrays, KickSet, control_grid, nearest
+from soccermdp.domain.kernels import GridArrays, KickSet, control_grid, nearest, split, value_at
 from soccermdp.domain.kick_kernels import extreme_kicks, kick_values
 
 # numba's own typing of these kernels is the contract; mypy sees plain functions.
@@ -449,7 +449,9 @@ def solve_and_kick(
     bx: float,
     by: float,
     kicks: tuple[Any, ...],
-) -> tuple[int, int, float, np.ndarray, np.ndarray, np.ndarray, np.ndarray, int, int, float, float]:
+) -> tuple[
+    int, int, float, np.ndarray, np.ndarray, np.ndarray, np.ndarray, int, int, float, float, float, float
+]:
     """:func:`solve`, then the kick table of ``kicks`` (a :class:`~soccermdp.domain.kernels.KickSet`)
     from (bx, by) on its value, then both teams' distances to the ball: what every decision
     needs first, in one call.
@@ -457,8 +459,10 @@ def solve_and_kick(
     Returns (sweeps, passes, change) of the solve, then the kick table of
     :func:`~soccermdp.domain.kick_kernels.kick_values` with its best and worst kick
     (:func:`~soccermdp.domain.kick_kernels.extreme_kicks`), then the nearest own and opponent
-    distances to the ball.  The numbers are those of the separate calls (the same compiled
-    code, in the same order).
+    distances to the ball, then p_own at the ball (:func:`~soccermdp.domain.kernels.split` of
+    those distances) and the opponents' value there (:func:`~soccermdp.domain.kernels.value_at`
+    of ``v1``: what the lining-up price needs).  The numbers are those of the separate calls
+    (the same compiled code, in the same order).
     """
     done, evaluations, change = solve(own, opp, grid, sweeps, solution)
     sol = Solution(*solution)
@@ -467,7 +471,9 @@ def solve_and_kick(
     best, worst = extreme_kicks(q_us, q_them, dists)
     d_own = nearest(own, bx, by)
     d_opp = nearest(opp, bx, by)
-    return done, evaluations, change, tgt, q_us, q_them, kind, best, worst, d_own, d_opp
+    p_now, _ = split(d_own, d_opp)
+    theirs = value_at(sol.v1, grid, bx, by)
+    return done, evaluations, change, tgt, q_us, q_them, kind, best, worst, d_own, d_opp, p_now, theirs
 
 
 @njit(cache=True)
