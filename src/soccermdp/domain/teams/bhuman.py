@@ -55,7 +55,7 @@ from soccermdp.domain.skills.goto import go_to
 from soccermdp.domain.skills.kick import approach_and_kick
 from soccermdp.domain.teams.aim import Commitment, forward_directions, long_ball
 from soccermdp.domain.teams.base import TeamBrain, is_goalie
-from soccermdp.domain.teams.passing import BLOCK_BASE, SOFTNESS, SPEED_RATIO, FloatArray, path_free
+from soccermdp.domain.teams.passing import BLOCK_BASE, SOFTNESS, SPEED_RATIO, FloatArray, np_clip, path_free
 from soccermdp.domain.teams.sectors import Sector, free_sectors
 from soccermdp.domain.teams.squad import by_distance, face_ball_at, field_players, on_field, opponents_xy
 from soccermdp.domain.teams.striker import ideal_target
@@ -297,14 +297,6 @@ def best_forward_spot(
 
 
 @njit(cache=True)
-def _clip(a: float, lo: float, hi: float) -> float:  # pragma: no cover - compiled
-    """``np.clip`` of one float, as numpy's loop computes it: ``min(max(a, lo), hi)`` where max
-    is ``a > lo ? a : lo`` and min ``r < hi ? r : hi``, a NaN kept."""
-    r = a if (a != a or a > lo) else lo
-    return r if (r != r or r < hi) else hi
-
-
-@njit(cache=True)
 def _forward_spot(
     bx: float, by: float, base_x: float, base_y: float, offsets: FloatArray, opponents: FloatArray,
     lo_x: float, hi_x: float, lo_y: float, hi_y: float, hx: float, hg: float, reach_top: float,
@@ -326,8 +318,8 @@ def _forward_spot(
     n_opp = opponents.shape[0]
     for i in range(m):
         for j in range(m):
-            x = _clip(base_x + offsets[i], lo_x, hi_x)
-            y = _clip(base_y + offsets[j], lo_y, hi_y)
+            x = np_clip(base_x + offsets[i], lo_x, hi_x)
+            y = np_clip(base_y + offsets[j], lo_y, hi_y)
             dx = x - base_x
             dy = y - base_y
             near = math.exp(-0.5 * (dx * dx + dy * dy) / 0.25)
@@ -342,16 +334,16 @@ def _forward_spot(
             for k in range(n_opp):
                 ox = opponents[k, 0] - bx
                 oy = opponents[k, 1] - by
-                along = _clip(ox * ux + oy * uy, 0.0, length)
+                along = np_clip(ox * ux + oy * uy, 0.0, length)
                 ex = ox - along * ux
                 ey = oy - along * uy
                 d = math.sqrt(ex * ex + ey * ey)
                 z = (d - (BLOCK_BASE + SPEED_RATIO * along)) / SOFTNESS
-                p = 1.0 / (1.0 + math.exp(-_clip(z, -50.0, 50.0)))
+                p = 1.0 / (1.0 + math.exp(-np_clip(z, -50.0, 50.0)))
                 arrive = p if k == 0 else arrive * p
             angle = math.atan2(hg - y, hx - x) - math.atan2(-hg - y, hx - x)
-            reach = _clip((reach_top - math.hypot(hx - x, y)) / reach_span, 0.1, 1.0)
-            goal = _clip(angle / full_angle, 0.0, 1.0) * reach
+            reach = np_clip((reach_top - math.hypot(hx - x, y)) / reach_span, 0.1, 1.0)
+            goal = np_clip(angle / full_angle, 0.0, 1.0) * reach
             score = near * arrive * (0.2 + goal)
             if best_k < 0 or score > best or (score != score and best == best):
                 best_k, best, best_x, best_y = i * m + j, score, x, y

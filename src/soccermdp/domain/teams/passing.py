@@ -13,8 +13,11 @@ the same way.  All shapes are (kicks,) or (points,) numpy arrays.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import numpy.typing as npt
+from numba import njit
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -36,23 +39,60 @@ def sigmoid(x: FloatArray) -> FloatArray:
 def path_free(
     bx: float, by: float, ends: FloatArray, opponents: FloatArray
 ) -> FloatArray:
-    """P(no opponent intercepts) for straight rolls from (bx, by) to each row of ``ends``."""
+    """P(no opponent intercepts) for straight rolls from (bx, by) to each row of ``ends``.
+
+    Compiled (:func:`_path_free`): the numpy expression it replaced, bit for bit (that
+    version is the reference of tests/domain/teams/test_passing_kernel.py).
+    """
     if opponents.shape[0] == 0:
         return np.ones(ends.shape[0])
-    vx = ends[:, 0] - bx
-    vy = ends[:, 1] - by
-    length = np.sqrt(vx * vx + vy * vy)
-    safe = np.where(length > 0.0, length, 1.0)
-    ux, uy = vx / safe, vy / safe
-    ox = opponents[:, 0][None, :] - bx
-    oy = opponents[:, 1][None, :] - by
-    s = np.clip(ox * ux[:, None] + oy * uy[:, None], 0.0, length[:, None])
-    ex = ox - s * ux[:, None]
-    ey = oy - s * uy[:, None]
-    d = np.sqrt(ex * ex + ey * ey)
-    p = sigmoid((d - (BLOCK_BASE + SPEED_RATIO * s)) / SOFTNESS)
-    out: FloatArray = np.prod(p, axis=1)
+    out = np.empty(ends.shape[0])
+    _path_free(
+        bx, by, np.ascontiguousarray(ends, dtype=np.float64),
+        np.ascontiguousarray(opponents, dtype=np.float64), out,
+    )
     return out
+
+
+@njit(cache=True)
+def np_clip(a: float, lo: float, hi: float) -> float:  # pragma: no cover - compiled
+    """``np.clip`` of one float, as numpy's loop computes it: ``min(max(a, lo), hi)`` where max
+    is ``a > lo ? a : lo`` and min ``r < hi ? r : hi``, a NaN kept."""
+    r = a if (a != a or a > lo) else lo
+    return r if (r != r or r < hi) else hi
+
+
+@njit(cache=True)
+def _path_free(
+    bx: float, by: float, ends: FloatArray, opponents: FloatArray, out: FloatArray
+) -> None:  # pragma: no cover - compiled
+    """:func:`path_free` into ``out`` for at least one opponent: the numpy version's every
+    operation in its order, one roll and one opponent at a time (the product over the
+    opponents in their order, as numpy's reduction takes it).
+
+    Kept because it earns its keep (issue 16, session 8, 2026-12-22): a numpy call with a
+    dozen (ends, opponents) temporaries cost ~40 us even for one end (the bhuman striker's
+    pass ratings, every think of its striker).
+    """
+    for i in range(ends.shape[0]):
+        vx = ends[i, 0] - bx
+        vy = ends[i, 1] - by
+        length = math.sqrt(vx * vx + vy * vy)
+        safe = length if length > 0.0 else 1.0
+        ux = vx / safe
+        uy = vy / safe
+        free = 1.0
+        for k in range(opponents.shape[0]):
+            ox = opponents[k, 0] - bx
+            oy = opponents[k, 1] - by
+            s = np_clip(ox * ux + oy * uy, 0.0, length)
+            ex = ox - s * ux
+            ey = oy - s * uy
+            d = math.sqrt(ex * ex + ey * ey)
+            z = (d - (BLOCK_BASE + SPEED_RATIO * s)) / SOFTNESS
+            p = 1.0 / (1.0 + math.exp(-np_clip(z, -50.0, 50.0)))
+            free = p if k == 0 else free * p
+        out[i] = free
 
 
 def nearest_distance(points: FloatArray, robots: FloatArray) -> FloatArray:
