@@ -260,3 +260,41 @@ def test_compiled_course_margin_on_recorded_courses() -> None:
         got = course_margin(b, t, d, o, controls, 0.2, 0.5, 0.1)
         want = reference_course_margin(b, t, d, o, controls, 0.2, 0.5, 0.1)
         assert np.float64(got).tobytes() == np.float64(want).tobytes()
+
+
+def reference_weights(table: FormationTable, ball: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+    """FormationTable.weights in numpy, as it was until session 8 of issue 16: its reference."""
+    q = np.clip(np.array(ball, dtype=np.float64), table._lo, table._hi)
+    tri = table.triangulation
+    s = int(tri.find_simplex(q[None, :])[0])
+    if s < 0:
+        k = int(np.argmin(np.sum((table.balls - q) ** 2, axis=1)))
+        return np.array([k, k, k]), np.array([1.0, 0.0, 0.0])
+    t = tri.transform[s]
+    bary = t[:2] @ (q - t[2])
+    w = np.array([bary[0], bary[1], 1.0 - bary.sum()])
+    return tri.simplices[s], np.clip(w, 0.0, 1.0) / np.clip(w, 0.0, 1.0).sum()
+
+
+def reference_interpolate(table: FormationTable, ball: tuple[float, float]) -> np.ndarray:
+    idx, w = reference_weights(table, ball)
+    out: np.ndarray = np.tensordot(w, table.positions[idx], axes=1)
+    return out
+
+
+def test_formation_interpolation_is_the_numpy_one_bit_for_bit() -> None:
+    rng = np.random.default_rng(16)
+    balls = rng.uniform(-1.4, 1.4, (20000, 2)).tolist()
+    balls += TABLE.balls.tolist()  # the samples themselves
+    simplices = TABLE.triangulation.simplices
+    for a, b, c in simplices.tolist():  # edge midpoints and centroids
+        pa, pb, pc = TABLE.balls[a], TABLE.balls[b], TABLE.balls[c]
+        balls += [((pa + pb) / 2).tolist(), ((pb + pc) / 2).tolist(), ((pa + pb + pc) / 3).tolist()]
+    balls += [(1.0, 1.0), (-1.0, -1.0), (0.0, 0.0), (-0.0, 0.0), (5.0, -5.0), (1e-300, -1e-300)]
+    for u, v in balls:
+        idx, w = TABLE.weights((u, v))
+        ridx, rw = reference_weights(TABLE, (u, v))
+        assert idx.tolist() == ridx.tolist()
+        assert w.tobytes() == rw.tobytes()
+        got, want = TABLE.interpolate((u, v)), reference_interpolate(TABLE, (u, v))
+        assert got.shape == want.shape and got.dtype == want.dtype and got.tobytes() == want.tobytes()

@@ -38,6 +38,9 @@ class FormationTable:
         self.triangulation = Delaunay(b)
         self._lo = b.min(axis=0)
         self._hi = b.max(axis=0)
+        lo_u, lo_v = self._lo.tolist()
+        hi_u, hi_v = self._hi.tolist()
+        self._lo_xy, self._hi_xy = (lo_u, lo_v), (hi_u, hi_v)
 
     @property
     def roles(self) -> int:
@@ -48,20 +51,42 @@ class FormationTable:
 
         A ball outside the samples' bounding box is first clamped onto it; one
         still outside the hull takes the nearest sample alone.
+
+        The clamp, the third weight and the normalisation are done on Python floats, as
+        numpy's loops compute them (clip: ``a > lo ? a : lo``, then ``r < hi ? r : hi``; a sum
+        of three from the left); the triangle search and the barycentric product stay
+        numpy's and scipy's.  Bit for bit the numpy version (its reference in
+        tests/domain/teams/test_helios.py); kept because it earns its keep (issue 16, session
+        8: the formation was a tenth of a helios v helios match at 7 v 7, mostly numpy's
+        per-call overhead on 2- and 3-element arrays).
         """
-        q = np.clip(np.array(ball, dtype=np.float64), self._lo, self._hi)
+        u, v = ball
+        lo_u, lo_v = self._lo_xy
+        hi_u, hi_v = self._hi_xy
+        u = u if (u != u or u > lo_u) else lo_u
+        u = u if (u != u or u < hi_u) else hi_u
+        v = v if (v != v or v > lo_v) else lo_v
+        v = v if (v != v or v < hi_v) else hi_v
+        q = np.array([u, v])
         tri = self.triangulation
         s = int(tri.find_simplex(q[None, :])[0])
         if s < 0:
             k = int(np.argmin(np.sum((self.balls - q) ** 2, axis=1)))
             return np.array([k, k, k]), np.array([1.0, 0.0, 0.0])
         t = tri.transform[s]
-        bary = t[:2] @ (q - t[2])
-        w = np.array([bary[0], bary[1], 1.0 - bary.sum()])
-        return tri.simplices[s], np.clip(w, 0.0, 1.0) / np.clip(w, 0.0, 1.0).sum()
+        b0, b1 = (t[:2] @ (q - t[2])).tolist()
+        w = (b0, b1, 1.0 - (b0 + b1))
+        c0, c1, c2 = (x if (x != x or x > 0.0) else 0.0 for x in w)
+        c0, c1, c2 = (x if (x != x or x < 1.0) else 1.0 for x in (c0, c1, c2))
+        total = c0 + c1 + c2
+        return tri.simplices[s], np.array([c0 / total, c1 / total, c2 / total])
 
     def interpolate(self, ball: tuple[float, float]) -> FloatArray:
-        """(roles, 2) positions for ``ball`` (normalised coordinates)."""
+        """(roles, 2) positions for ``ball`` (normalised coordinates).
+
+        ``np.tensordot(w, positions[idx], axes=1)`` as tensordot computes it: one ``np.dot``
+        of the (1, 3) weights and the (3, roles * 2) rows, reshaped."""
         idx, w = self.weights(ball)
-        out: FloatArray = np.tensordot(w, self.positions[idx], axes=1)
+        rows = self.positions[idx]
+        out: FloatArray = np.dot(w.reshape(1, 3), rows.reshape(3, -1)).reshape(rows.shape[1:])
         return out
