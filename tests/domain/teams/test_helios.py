@@ -297,4 +297,5 @@ def test_formation_interpolation_is_the_numpy_one_bit_for_bit() -> None:
         assert idx.tolist() == ridx.tolist()
         assert w.tobytes() == rw.tobytes()
         got, want = TABLE.interpolate((u, v)), reference_interpolate(TABLE, (u, v))
-        assert got.shape == want.shape and got.dtype == want.dtype and got.tobytes() == want.tobytes()
+        assert (got.shape, got.dtype) == (want.shape, want.dtype)
+        assert got.tobytes() == want.tobytes()
