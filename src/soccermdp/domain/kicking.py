@@ -20,6 +20,7 @@ from soccermdp.domain.fastnew import maker
 from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.mdp import BallControlValue
 from soccermdp.domain.outcome import Outcome as Outcome  # re-exported: positioning reads it here
+from soccermdp.domain.skills.areas import own_penalty_area
 
 _OUTCOMES = {o.value: o for o in Outcome}  # a dict lookup: Outcome(v) is ten times slower
 
@@ -152,11 +153,10 @@ def own_box_theirs(ev: KickEvaluation, value: BallControlValue, field: FieldSpec
     opponent can reach first (docs/model.md, "Passes into our own penalty area").  Only kicks
     that stay in the field change; the opponents' kicks (q_them) are unchanged.
     """
-    hx = field.half_length
-    front = -hx + 0.1 * field.length
-    half_w = min(field.half_width, 0.5 * field.goal_width + 0.8)
+    box = own_penalty_area(field)
     t = ev.targets
-    inside = (ev.outcomes == int(Outcome.FIELD)) & (t[:, 0] <= front) & (np.abs(t[:, 1]) <= half_w)
+    in_box = (t[:, 0] <= box.front) & (np.abs(t[:, 1]) <= box.half_width)
+    inside = (ev.outcomes == int(Outcome.FIELD)) & in_box
     if not inside.any():
         return ev
     q_us = ev.q_us.copy()
