@@ -55,7 +55,7 @@ from soccermdp.domain.skills.goto import go_to
 from soccermdp.domain.skills.kick import approach_and_kick
 from soccermdp.domain.teams.aim import Commitment, forward_directions, long_ball
 from soccermdp.domain.teams.base import TeamBrain, is_goalie
-from soccermdp.domain.teams.passing import BLOCK_BASE, SOFTNESS, SPEED_RATIO, FloatArray, np_clip, path_free
+from soccermdp.domain.teams.passing import FloatArray, np_clip, path_free, roll_free
 from soccermdp.domain.teams.sectors import Sector, free_sectors
 from soccermdp.domain.teams.squad import by_distance, face_ball_at, field_players, on_field, opponents_xy
 from soccermdp.domain.teams.striker import ideal_target
@@ -315,7 +315,6 @@ def _forward_spot(
     best = 0.0
     best_x = 0.0
     best_y = 0.0
-    n_opp = opponents.shape[0]
     for i in range(m):
         for j in range(m):
             x = np_clip(base_x + offsets[i], lo_x, hi_x)
@@ -323,24 +322,7 @@ def _forward_spot(
             dx = x - base_x
             dy = y - base_y
             near = math.exp(-0.5 * (dx * dx + dy * dy) / 0.25)
-            # passing.path_free from the ball to (x, y)
-            vx = x - bx
-            vy = y - by
-            length = math.sqrt(vx * vx + vy * vy)
-            safe = length if length > 0.0 else 1.0
-            ux = vx / safe
-            uy = vy / safe
-            arrive = 1.0
-            for k in range(n_opp):
-                ox = opponents[k, 0] - bx
-                oy = opponents[k, 1] - by
-                along = np_clip(ox * ux + oy * uy, 0.0, length)
-                ex = ox - along * ux
-                ey = oy - along * uy
-                d = math.sqrt(ex * ex + ey * ey)
-                z = (d - (BLOCK_BASE + SPEED_RATIO * along)) / SOFTNESS
-                p = 1.0 / (1.0 + math.exp(-np_clip(z, -50.0, 50.0)))
-                arrive = p if k == 0 else arrive * p
+            arrive = roll_free(bx, by, x, y, opponents)  # passing.path_free from the ball to (x, y)
             angle = math.atan2(hg - y, hx - x) - math.atan2(-hg - y, hx - x)
             reach = np_clip((reach_top - math.hypot(hx - x, y)) / reach_span, 0.1, 1.0)
             goal = np_clip(angle / full_angle, 0.0, 1.0) * reach

@@ -62,37 +62,43 @@ def np_clip(a: float, lo: float, hi: float) -> float:  # pragma: no cover - comp
     return r if (r != r or r < hi) else hi
 
 
+@njit(cache=True, inline="always")
+def roll_free(bx: float, by: float, x: float, y: float, opponents: FloatArray) -> float:  # pragma: no cover
+    """:func:`path_free` of one roll from (bx, by) to (x, y): the numpy version's every operation
+    in its order, one opponent at a time (the product over the opponents in their order, as
+    numpy's reduction takes it); 1.0 with no opponent."""
+    vx = x - bx
+    vy = y - by
+    length = math.sqrt(vx * vx + vy * vy)
+    safe = length if length > 0.0 else 1.0
+    ux = vx / safe
+    uy = vy / safe
+    free = 1.0
+    for k in range(opponents.shape[0]):
+        ox = opponents[k, 0] - bx
+        oy = opponents[k, 1] - by
+        s = np_clip(ox * ux + oy * uy, 0.0, length)
+        ex = ox - s * ux
+        ey = oy - s * uy
+        d = math.sqrt(ex * ex + ey * ey)
+        z = (d - (BLOCK_BASE + SPEED_RATIO * s)) / SOFTNESS
+        p = 1.0 / (1.0 + math.exp(-np_clip(z, -50.0, 50.0)))
+        free = p if k == 0 else free * p
+    return free
+
+
 @njit(cache=True)
 def _path_free(
     bx: float, by: float, ends: FloatArray, opponents: FloatArray, out: FloatArray
 ) -> None:  # pragma: no cover - compiled
-    """:func:`path_free` into ``out`` for at least one opponent: the numpy version's every
-    operation in its order, one roll and one opponent at a time (the product over the
-    opponents in their order, as numpy's reduction takes it).
+    """:func:`path_free` into ``out``, one :func:`roll_free` per end.
 
     Kept because it earns its keep (issue 16, session 8, 2026-12-22): a numpy call with a
     dozen (ends, opponents) temporaries cost ~40 us even for one end (the bhuman striker's
     pass ratings, every think of its striker).
     """
     for i in range(ends.shape[0]):
-        vx = ends[i, 0] - bx
-        vy = ends[i, 1] - by
-        length = math.sqrt(vx * vx + vy * vy)
-        safe = length if length > 0.0 else 1.0
-        ux = vx / safe
-        uy = vy / safe
-        free = 1.0
-        for k in range(opponents.shape[0]):
-            ox = opponents[k, 0] - bx
-            oy = opponents[k, 1] - by
-            s = np_clip(ox * ux + oy * uy, 0.0, length)
-            ex = ox - s * ux
-            ey = oy - s * uy
-            d = math.sqrt(ex * ex + ey * ey)
-            z = (d - (BLOCK_BASE + SPEED_RATIO * s)) / SOFTNESS
-            p = 1.0 / (1.0 + math.exp(-np_clip(z, -50.0, 50.0)))
-            free = p if k == 0 else free * p
-        out[i] = free
+        out[i] = roll_free(bx, by, ends[i, 0], ends[i, 1], opponents)
 
 
 def nearest_distance(points: FloatArray, robots: FloatArray) -> FloatArray:
