@@ -132,6 +132,13 @@ class DecisionParams:
     #: pass and play on as the MDP's nearest-robot race assumes (docs/model.md, "Passes into our
     #: own penalty area").  False: MODEL.md.
     own_box_theirs: bool = False
+    #: Lining up is priced at the kick's target too: the robot of ours that takes the ball there
+    #: (the nearest, our kicker counted at the ball, which it follows) arrives along its path and
+    #: must walk round the ball to face the opponents' goal for the next kick, by ``align_time``
+    #: s per radian, racing the nearest opponent to the target (docs/model.md, "Lining up at the
+    #: target").  A kick back towards our own goal leaves the kicker facing the wrong way again.
+    #: Needs ``align_time`` > 0; MODEL.md's kicks only (no block, no scatter).  False: MODEL.md.
+    align_at_target: bool = False
 
     def __post_init__(self) -> None:
         _finite_positive("cell", self.cell)
@@ -147,6 +154,16 @@ class DecisionParams:
             object.__setattr__(self, "kicks", canonical)
         if self.angles < 1:
             raise InputError("angles", f"must be a positive integer, got {self.angles!r}")
+        if self.align_at_target and (self.blocking or self.scatter):
+            raise InputError(
+                "align_at_target",
+                "prices MODEL.md's kicks; it cannot be combined with block_radius, intercept_speed "
+                "or a kick scatter",
+            )
+        if self.align_at_target and not self.align_time > 0.0:
+            raise InputError(
+                "align_at_target", f"needs align_time > 0 (s per radian), got {self.align_time!r}"
+            )
         if not math.isfinite(self.min_reach) or self.min_reach < 0.0:
             raise InputError("min_reach", f"must be a finite number >= 0, got {self.min_reach!r}")
         for key, v, top in (

@@ -26,6 +26,7 @@ from soccermdp.domain.kicking import (
     kick_evaluation,
     kick_set,
     own_box_theirs,
+    realigned,
 )
 from soccermdp.domain.mdp import BallControlValue
 from soccermdp.domain.positioning import PositioningChoice, position_in_team, reach
@@ -92,11 +93,16 @@ def decide(
         z = kicks.ball
         d_own, d_opp = kernels.nearest(own_xy, z.x, z.y), kernels.nearest(opp_xy, z.x, z.y)
         p_now, _ = kernels.split(d_own, d_opp)
-    if params.own_box_theirs:  # passes to our goalie are theirs (before lining up is priced)
-        kicks = own_box_theirs(kicks, value, f)
     ball = kicks.ball  # clamped onto the field
     roles = assign_roles(situation.own, ball, *(keep_kicker or (None, 0.0)))
     kicker = roles.kicker
+    if params.align_at_target and kicker is not None:  # lining up at the target (first: the box
+        kicks = realigned(  # and the kicker's own lining up below apply to what it gives)
+            kicks, value, own_xy, opp_xy, receivers(situation.own, kicker, ball), params.align_time,
+            situation.robot_speed,
+        )
+    if params.own_box_theirs:  # passes to our goalie are theirs (before lining up is priced)
+        kicks = own_box_theirs(kicks, value, f)
     if params.align_time > 0.0 and kicker is not None:  # our kicks as our kicker can take them
         t_opp = d_opp / situation.robot_speed
         if theirs is None:
@@ -129,6 +135,17 @@ def _row(own: tuple[RobotState, ...], robot: int) -> int:
         if not r.penalised:
             k += 1
     raise ValueError(robot)  # pragma: no cover - positioning robots are in own
+
+
+def receivers(own: tuple[RobotState, ...], kicker: RobotState, ball: Point) -> np.ndarray:
+    """Who of ours can take a kick on: the field players (the goalie guards), ``kicker`` at
+    ``ball``, which it follows; just ``ball`` when the kicker is the goalie (alone on the field)."""
+    rows = [
+        (ball.x, ball.y) if r.id == kicker.id else (r.pose.x, r.pose.y)
+        for r in own
+        if not r.penalised and (not r.goalie or r.id == kicker.id)
+    ]
+    return np.array(rows, dtype=np.float64).reshape(len(rows), 2)
 
 
 def goalie_xy(team: tuple[RobotState, ...]) -> np.ndarray:

@@ -238,3 +238,62 @@ def aligned_q(
             out[k] = keep * q_us[k] + (1.0 - keep) * theirs
     best, _ = extreme_kicks(out, q_them, dists)
     return out, best
+
+
+@njit(cache=True)
+def realigned_q(
+    q_us: np.ndarray,
+    targets: np.ndarray,
+    outcomes: np.ndarray,
+    grid: tuple[Any, ...],
+    value: tuple[Any, ...],
+    own: np.ndarray,
+    opp: np.ndarray,
+    receivers: np.ndarray,
+    align_time: float,
+    robot_speed: float,
+) -> np.ndarray:
+    """Our field kicks priced for lining up at the target (``kicking.realigned``).
+
+    For kick k that stays in the field (outcome FIELD), Q = p_own V(t, 0) + p_opp V(t, 1) at its
+    target t (p_own from ``own``, every robot of ours on the field, as MODEL.md).  The robot of
+    ours that takes the ball there is the row of ``receivers`` nearest t (first on ties: our
+    field players, the kicker at the ball it follows); it arrives along its path, heading phi,
+    and must turn to psi, the direction from t to the opponents' goal centre, which takes
+    tau = ``align_time`` |psi - phi| (wrapped; none below ``STRAIGHT_ON``).  It arrives from d m,
+    the nearest opponent from e m; it keeps the ball for the next kick with r = t_rem /
+    (t_rem + tau), t_rem = max(e - d, 0) / ``robot_speed`` (1 when tau = 0 or nobody races),
+    else they play it there: V(t, 0) becomes r V(t, 0) + (1 - r) V(t, 1), so
+    Q' = Q - p_own (1 - r) (V(t, 0) - V(t, 1)).  Other kicks keep their Q.
+    """
+    g, val = GridArrays(*grid), ValueLayers(*value)
+    v0, v1 = val.own, val.opp
+    half_length = g.half_length
+    out = q_us.copy()
+    for k in range(targets.shape[0]):
+        if outcomes[k] != Outcome.FIELD:
+            continue
+        tx = targets[k, 0]
+        ty = targets[k, 1]
+        e = nearest(opp, tx, ty)
+        if math.isinf(e) or receivers.shape[0] == 0:
+            continue  # nobody races: the ball stays ours however long we take
+        d = math.inf
+        rx = ry = 0.0
+        for i in range(receivers.shape[0]):
+            di = math.hypot(tx - receivers[i, 0], ty - receivers[i, 1])
+            if di < d:
+                d = di
+                rx = receivers[i, 0]
+                ry = receivers[i, 1]
+        phi = math.atan2(ty - ry, tx - rx)
+        psi = math.atan2(-ty, half_length - tx)
+        turn = abs((psi - phi + math.pi) % (2.0 * math.pi) - math.pi)
+        if turn < STRAIGHT_ON:
+            continue
+        tau = align_time * turn
+        t_rem = max(e - d, 0.0) / robot_speed
+        r = t_rem / (t_rem + tau)
+        po, _ = split(nearest(own, tx, ty), e)
+        out[k] = q_us[k] - po * (1.0 - r) * (value_at(v0, g, tx, ty) - value_at(v1, g, tx, ty))
+    return out

@@ -143,6 +143,35 @@ def aligned_at(
     )
 
 
+def realigned(
+    ev: KickEvaluation, value: BallControlValue, own_xy: np.ndarray, opp_xy: np.ndarray,
+    receivers: np.ndarray, align_time: float, robot_speed: float,
+) -> KickEvaluation:
+    """``ev`` with our field kicks priced for lining up at their target (docs/model.md, "Lining
+    up at the target"; :func:`~soccermdp.domain.kick_kernels.realigned_q`).
+
+    MODEL.md values a kick to t as ours next with p_own(t), and then as V(t, 0): our next kick
+    from t, free.  But the robot that takes it there (the nearest of ``receivers``: our field players, as the
+    roles give the ball to them, with the kicker at the ball it follows) arrives facing along its path;
+    to kick on towards the opponents' goal it walks round the ball, ``align_time`` s a radian,
+    while the nearest opponent walks up.  A weak kick back towards our own goal leaves the
+    kicker facing the wrong way with an opponent behind it: MODEL.md prices it as a free
+    possession.  The opponents' kicks (q_them) are unchanged.
+    """
+    if align_time <= 0.0:
+        return ev
+    z = ev.ball
+    q_us = kick_kernels.realigned_q(
+        ev.q_us, ev.targets, ev.outcomes, value.grid.arrays, value.layers, own_xy, opp_xy,
+        receivers, align_time, robot_speed,
+    )
+    best = kick_kernels.extreme_kicks(q_us, ev.q_them, ev.distances)[0]
+    q_us.setflags(write=False)
+    return _new_evaluation(
+        z, ev.angles, ev.distances, ev.targets, q_us, ev.q_them, ev.outcomes, best, ev.worst
+    )
+
+
 def own_box_theirs(ev: KickEvaluation, value: BallControlValue, field: FieldSpec) -> KickEvaluation:
     """``ev`` with our kicks into our own penalty area worth V(target, 1): they play it next.
 

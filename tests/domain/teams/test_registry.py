@@ -26,7 +26,7 @@ OPP = [(1, Pose(2.7, 0.0, 3.1)), (2, Pose(0.9, -0.2, 3.0)), (3, Pose(1.5, 1.1, -
 def test_lists_the_five_teams_then_the_improvements_then_the_ablations_then_the_pool() -> None:
     assert [t.name for t in list_teams()] == [
         *NAMES, "mdp-robust", "mdp-blocking", "mdp-committed", "mdp-aligned", "mdp-closeblock",
-        "mdp-support", "mdp-nobox", "mdp-duel", "mdp-duel-ours", "mdp-keeper", "mdp-intercept",
+        "mdp-support", "mdp-nobox", "mdp-duel", "mdp-duel-ours", "mdp-ready", "mdp-keeper", "mdp-intercept",
         "mdp-keeper-intercept", "mdp-shooter",
         "mdp-coord",
         "mdp-learned", "mdp-learned-shots",

@@ -175,6 +175,14 @@ _TEAMS: tuple[TeamSpec, ...] = (
         mdp_variant(MdpVariant(), {**DUEL, "block_ours_only": True}),
     ),
     TeamSpec(
+        "mdp-ready",
+        "mdp-nobox whose kicks are priced for lining up at the target too: the robot that takes the"
+        f" ball there walks round it to face their goal ({ALIGN_TIME:g} s per radian) while the nearest"
+        " opponent walks up, so a weak kick back at our goal is no free possession (session 10;"
+        " docs/model.md)",
+        mdp_variant(MdpVariant(), {**SUPPORT, "own_box_theirs": True, "align_at_target": True}),
+    ),
+    TeamSpec(
         "mdp-keeper",
         "mdp-support whose goalie guards like B-Human's: on the bisector of the posts' angle at the"
         " ball, as far out as covers it with its reach",
