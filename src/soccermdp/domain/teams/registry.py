@@ -300,30 +300,34 @@ _TEAMS: tuple[TeamSpec, ...] = (
         " shooting through the widest window or passing to an open mate (robocup-software)",
         make_robojackets,
     ),
-    # the third held-out pool (docs/evaluation-plan.md, session 9)
+    # the third held-out pool (docs/evaluation-plan.md, session 9), development since session 10:
     TeamSpec(
         "hulks",
-        "held-out pool 3: HULKs' striker quickest to its kick pose (the keeper too), the others' roles by"
+        "development pool (held out in session 9):"
+        " HULKs' striker quickest to its kick pose (the keeper too), the others' roles by"
         " number (replacement keeper, defenders on rings, supporters 45 degrees ahead), kicks at the freer"
         " goal half, loser and searcher (code release 2026)",
         make_hulks,
     ),
     TeamSpec(
         "naoth",
-        "held-out pool 3: NaoTH's kick chosen by simulating noisy kick outcomes on a potential field, role"
+        "development pool (held out in session 9):"
+        " NaoTH's kick chosen by simulating noisy kick outcomes on a potential field, role"
         " homes moved by a potential field and assigned by distance, striker quickest to the ball (code"
         " release 2024)",
         make_naoth,
     ),
     TeamSpec(
         "tigers",
-        "held-out pool 3: TIGERs Mannheim's SSL AI (goal kicks through uncovered angle ranges, rated"
+        "development pool (held out in session 9):"
+        " TIGERs Mannheim's SSL AI (goal kicks through uncovered angle ranges, rated"
         " passes, a centre-back and man-markers, repulsive supporters; Sumatra)",
         make_tigers,
     ),
     TeamSpec(
         "stp",
-        "held-out pool 3: CMDragons' Skills-Tactics-Plays (a play book chosen by ball position and"
+        "development pool (held out in session 9):"
+        " CMDragons' Skills-Tactics-Plays (a play book chosen by ball position and"
         " possession, roles of tactics: shoot, pass, position for pass, mark, block, defend)",
         make_stp,
     ),
