@@ -231,6 +231,73 @@ def field_value(field: FieldSpec, p: Point) -> float:
     return p.x + max(0.0, 40.0 / 52.5 * field.half_length - math.hypot(field.half_length - p.x, p.y))
 
 
+def best_shot(
+    field: FieldSpec,
+    ball: Point,
+    opponents: FloatArray,
+    controls: FloatArray,
+    max_kick: float,
+    speed: float,
+    deceleration: float,
+    params: HeliosParams = DEFAULT_HELIOS,
+) -> HolderChoice | None:
+    """helios' shoot generator: the kept course across the goal mouth with the largest margin."""
+    hx, hg = field.half_length, 0.5 * field.goal_width
+    to_goal = math.hypot(hx - ball.x, ball.y)
+    if to_goal > max_kick:
+        return None
+    shrink = min(0.1 + 0.03 * to_goal, 0.4 * hg)
+    best: HolderChoice | None = None
+    for y in np.linspace(-hg + shrink, hg - shrink, params.shot_targets).tolist():
+        t = Point(hx, y)
+        m = course_margin(ball, t, max_kick, opponents, controls, speed, deceleration, params.step)
+        if m > params.margin and (best is None or m > best.score):
+            best = HolderChoice("shoot", math.atan2(t.y - ball.y, t.x - ball.x), max_kick, m)
+    return best
+
+
+#: helios' pass targets round a team-mate (m): at it, ahead, ahead to either side.
+LEADS = ((0.0, 0.0), (0.4, 0.0), (0.3, 0.3), (0.3, -0.3))
+
+
+def safe_passes(
+    field: FieldSpec,
+    ball: Point,
+    mates: FloatArray,
+    opponents: FloatArray,
+    controls: FloatArray,
+    max_kick: float,
+    speed: float,
+    deceleration: float,
+    params: HeliosParams = DEFAULT_HELIOS,
+) -> list[tuple[Point, float]]:
+    """helios' strict-check passes: (end point, roll distance) of every kept pass, mate by mate.
+
+    At each team-mate and at :data:`LEADS` round it, on the field, 0.5 m to ``max_kick``
+    away; kept if no opponent reaches the ball's path first and the receiver reaches the
+    end point before every opponent."""
+    out: list[tuple[Point, float]] = []
+    for mx, my in mates.tolist():
+        for lx, ly in LEADS:
+            t = Point(mx + lx, my + ly)
+            if not field.contains(t.x, t.y, -0.1):
+                continue
+            d = math.hypot(t.x - ball.x, t.y - ball.y)
+            if d < 0.5 or d > max_kick:
+                continue
+            m = course_margin(ball, t, d, opponents, controls, speed, deceleration, params.step)
+            if m <= params.margin:
+                continue
+            receiver = math.hypot(t.x - mx, t.y - my) / speed
+            if opponents.shape[0]:
+                gap = np.hypot(opponents[:, 0] - t.x, opponents[:, 1] - t.y) - controls
+                rival = float((np.maximum(gap, 0.0) / speed).min())
+                if receiver >= rival:
+                    continue
+            out.append((t, d))
+    return out
+
+
 def holder_choice(
     field: FieldSpec,
     ball: Point,
@@ -244,49 +311,24 @@ def holder_choice(
 ) -> HolderChoice:
     """Shoot if a course is safe, else the best safe pass if it improves, else dribble, else clear."""
     max_kick, min_kick = max(kicks), min(kicks)
-    hx, hg = field.half_length, 0.5 * field.goal_width
 
     def margin(target: Point, distance: float) -> float:
         return course_margin(ball, target, distance, opponents, controls, speed, deceleration, params.step)
 
-    to_goal = math.hypot(hx - ball.x, ball.y)
-    if to_goal <= max_kick:
-        shrink = min(0.1 + 0.03 * to_goal, 0.4 * hg)
-        best: HolderChoice | None = None
-        for y in np.linspace(-hg + shrink, hg - shrink, params.shot_targets).tolist():
-            t = Point(hx, y)
-            m = margin(t, max_kick)
-            if m > params.margin and (best is None or m > best.score):
-                best = HolderChoice("shoot", math.atan2(t.y - ball.y, t.x - ball.x), max_kick, m)
-        if best is not None:
-            return best
+    shot = best_shot(field, ball, opponents, controls, max_kick, speed, deceleration, params)
+    if shot is not None:
+        return shot
     here = field_value(field, ball)
     best_pass: HolderChoice | None = None
     best_value = here
-    leads = ((0.0, 0.0), (0.4, 0.0), (0.3, 0.3), (0.3, -0.3))
-    for mx, my in mates.tolist():
-        for lx, ly in leads:
-            t = Point(mx + lx, my + ly)
-            if not field.contains(t.x, t.y, -0.1):
-                continue
-            d = math.hypot(t.x - ball.x, t.y - ball.y)
-            if d < 0.5 or d > max_kick:
-                continue
-            if margin(t, d) <= params.margin:
-                continue
-            receiver = math.hypot(t.x - mx, t.y - my) / speed
-            if opponents.shape[0]:
-                gap = np.hypot(opponents[:, 0] - t.x, opponents[:, 1] - t.y) - controls
-                rival = float((np.maximum(gap, 0.0) / speed).min())
-                if receiver >= rival:
-                    continue
-            v = field_value(field, t)
-            if v > best_value:
-                best_value = v
-                best_pass = HolderChoice("pass", math.atan2(t.y - ball.y, t.x - ball.x), d, v)
+    for t, d in safe_passes(field, ball, mates, opponents, controls, max_kick, speed, deceleration, params):
+        v = field_value(field, t)
+        if v > best_value:
+            best_value = v
+            best_pass = HolderChoice("pass", math.atan2(t.y - ball.y, t.x - ball.x), d, v)
     if best_pass is not None:
         return best_pass
-    goal = math.atan2(-ball.y, hx - ball.x)
+    goal = math.atan2(-ball.y, field.half_length - ball.x)
     best_dribble: HolderChoice | None = None
     for a in (goal + forward_directions(1.2, 9)).tolist():
         t = Point(ball.x + min_kick * math.cos(a), ball.y + min_kick * math.sin(a))

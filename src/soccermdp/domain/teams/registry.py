@@ -8,6 +8,7 @@ from soccermdp.domain.sim.types import BALL_RADIUS, BodySpec, BrainFactory
 from soccermdp.domain.teams.bhuman import make_bhuman
 from soccermdp.domain.teams.chaser import make_chaser
 from soccermdp.domain.teams.compact import make_compact
+from soccermdp.domain.teams.cyrus import make_cyrus
 from soccermdp.domain.teams.dominant import make_dominant
 from soccermdp.domain.teams.helios import make_helios
 from soccermdp.domain.teams.hulks import make_hulks
@@ -318,6 +319,14 @@ _TEAMS: tuple[TeamSpec, ...] = (
         "held-out pool 3: CMDragons' Skills-Tactics-Plays (a play book chosen by ball position and"
         " possession, roles of tactics: shoot, pass, position for pass, mark, block, defend)",
         make_stp,
+    ),
+    # the fourth held-out pool (docs/evaluation-plan.md, session 10)
+    TeamSpec(
+        "cyrus",
+        "held-out pool 4: Cyrus2D's action chain (helios-base's passes, dribbles and self passes, a"
+        " shot as the second action) rated by Gliders2d's Voronoi field evaluator less a danger term,"
+        " three formations by possession, blocking and unmarking (Cyrus2D base 2024)",
+        make_cyrus,
     ),
 )
 
