@@ -59,7 +59,6 @@ from soccermdp.domain.teams.helios import (
     HolderChoice,
     best_shot,
     course_margin,
-    roll_times,
     safe_passes,
 )
 from soccermdp.domain.teams.squad import by_distance, face_ball_at, field_players, on_field
@@ -203,7 +202,7 @@ ROLE_SETS: dict[int, tuple[int, ...]] = {
     6: (2, 3, 6, 7, 8, 11),
     7: (2, 3, 4, 5, 7, 8, 11),
     8: (2, 3, 4, 5, 6, 7, 8, 11),
-    9: (2, 3, 4, 5, 6, 7, 8, 9, 10),
+    9: (2, 3, 4, 5, 7, 8, 9, 10, 11),
     10: (2, 3, 4, 5, 6, 7, 8, 9, 10, 11),
 }
 
@@ -609,9 +608,8 @@ def _margins(
     along = length[:, None] * f[None, :]
     px = ball.x + (targets[:, 0] - ball.x)[:, None] * f[None, :]
     py = ball.y + (targets[:, 1] - ball.y)[:, None] * f[None, :]
-    t_ball = np.stack([
-        roll_times(float(d), a, deceleration) for d, a in zip(length.tolist(), along, strict=True)
-    ])
+    v0 = np.sqrt(2.0 * deceleration * length)[:, None]  # roll_times, every target at once
+    t_ball = (v0 - np.sqrt(np.maximum(v0 * v0 - 2.0 * deceleration * along, 0.0))) / deceleration
     gap = np.hypot(px[:, :, None] - opponents[None, None, :, 0], py[:, :, None] - opponents[None, None, :, 1])
     t_opp = np.maximum(gap - controls[None, None, :], 0.0) / speed
     out: FloatArray = (t_opp - t_ball[:, :, None]).min(axis=(1, 2))
