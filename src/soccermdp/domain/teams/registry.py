@@ -25,6 +25,7 @@ from soccermdp.domain.teams.naoth import make_naoth
 from soccermdp.domain.teams.pressing import make_pressing
 from soccermdp.domain.teams.priority import make_priority
 from soccermdp.domain.teams.robojackets import make_robojackets
+from soccermdp.domain.teams.roboteam import make_roboteam
 from soccermdp.domain.teams.runswift import make_runswift
 from soccermdp.domain.teams.stp import make_stp
 from soccermdp.domain.teams.tigers import make_tigers
@@ -318,6 +319,14 @@ _TEAMS: tuple[TeamSpec, ...] = (
         "held-out pool 3: CMDragons' Skills-Tactics-Plays (a play book chosen by ball position and"
         " possession, roles of tactics: shoot, pass, position for pass, mark, block, defend)",
         make_stp,
+    ),
+    # the fourth held-out pool (docs/evaluation-plan.md, session 10)
+    TeamSpec(
+        "roboteam",
+        "held-out pool 4: RoboTeam Twente's SSL STP (plays chosen by score: attack, attacking pass,"
+        " defend shot, defend pass; roles dealt by flag and distance costs with the Hungarian method,"
+        " positions scored on field grids; roboteam_ai)",
+        make_roboteam,
     ),
 )
 
