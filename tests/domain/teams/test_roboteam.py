@@ -443,3 +443,13 @@ def test_a_lone_robot_and_no_opponents_do_not_crash() -> None:
     cmd, ann = brain.think(per)
     assert ann.role in {"K", "P"}
     assert math.isfinite(cmd.vx)
+
+
+def test_modes_name_play_and_role_distinctly_within_sixteen_characters() -> None:
+    from soccermdp.domain.teams.roboteam import mode_of
+
+    for play, roles in ROLES.items():
+        modes = [mode_of(play, r[0]) for r in roles]
+        assert all(len(m) <= 16 for m in modes)
+        assert len(set(modes)) == len(modes)
+    assert len({mode_of(p, "keeper") for p in ROLES}) == len(ROLES)

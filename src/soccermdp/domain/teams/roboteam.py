@@ -955,6 +955,25 @@ def _active(assignment: dict[int, str], names: tuple[str, ...]) -> list[str]:
     return [n for n in names if n in held]
 
 
+#: Short play codes and role-name parts for the annotation's mode (16 characters at most).
+PLAY_CODES = {ATTACKING_PASS_PLAY: "AP", ATTACK: "AT", DEFEND_SHOT: "DS", DEFEND_PASS: "DP"}
+_SHORT = (
+    ("attacking_midfielder", "att_mid"),
+    ("defender_helper_", "helper_"),
+    ("pass_defender_", "pdef_"),
+    ("robot_defender", "robot_def"),
+    ("ball_blocker", "blocker"),
+    ("attacker_", "att_"),
+)
+
+
+def mode_of(play: str, role: str) -> str:
+    """The annotation's mode: play code and (shortened) role, e.g. ``DP:helper_1``."""
+    for long, short in _SHORT:
+        role = role.replace(long, short)
+    return f"{PLAY_CODES.get(play, play[:2])}:{role}"[:16]
+
+
 def valid_target(field: FieldSpec, q: Point, radius: float) -> Point:
     """On the field and out of our defence area (field players may not enter it in the SSL)."""
     q = on_field(q, field.half_length, field.half_width, 0.1)
@@ -1041,20 +1060,22 @@ class RoboteamBrain(TeamBrain):
         play = self.current or DEFEND_SHOT
         if self.goalie or is_goalie(perception.me):
             cmd, ann = guard(perception, self.body, self.field, b, self.max_kick)
-            return cmd, Annotation("G", positioning_target=ann.positioning_target, mode=f"{play}:keeper")
+            return cmd, Annotation(
+                "G", positioning_target=ann.positioning_target, mode=mode_of(play, "keeper")
+            )
         role = self.assignment.get(perception.me.number, "none")
         kick = self.kick_of(w, role)
         if kick is not None:
             direction, distance = kick
             cmd = approach_and_kick(perception, self.body, b, direction, distance)
             chosen = KickCandidate(ideal_target(b, direction, distance), 1.0)
-            return cmd, Annotation("K", chosen_kick=chosen, mode=f"{play[:6]}:{role}"[:16])
+            return cmd, Annotation("K", chosen_kick=chosen, mode=mode_of(play, role))
         target = self.target_of(w, role)
         if target is None:
             target = perception.me.pose.point
         target = valid_target(self.field, target, self.body.radius)
         cmd = face_ball_at(perception, self.body, target, b)
-        return cmd, Annotation("P", positioning_target=target, mode=f"{play[:6]}:{role}"[:16])
+        return cmd, Annotation("P", positioning_target=target, mode=mode_of(play, role))
 
     def kick_of(self, w: World, role: str) -> tuple[float, float] | None:
         """(direction, distance) of the robot's kick, or None when its role does not touch the ball."""
