@@ -23,7 +23,7 @@ from soccermdp.domain.teams.registry import get_team
 
 POOL = (
     "pressing", "compact", "bhuman", "helios", "utaustinvilla", "runswift", "naodevils", "robojackets",
-    "hulks", "naoth", "tigers", "stp",
+    "hulks", "naoth", "tigers", "stp", "nubots", "fcportugal",
 )
 PRESETS = ("spl2009", "spl2020", "spl2023")
 
@@ -105,6 +105,7 @@ def test_pool_teams_play_each_other() -> None:
     for home, away in (
         ("pressing", "helios"), ("bhuman", "compact"), ("runswift", "naodevils"), ("robojackets", "runswift"),
         ("naodevils", "robojackets"), ("hulks", "naoth"), ("tigers", "stp"),
+        ("nubots", "fcportugal"),
     ):
         score, sink = play(home, away, "spl2009", seed=3, duration=10.0)
         assert all(finite_command(d.command) for _, d in sink.seen)

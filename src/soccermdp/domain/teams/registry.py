@@ -9,6 +9,7 @@ from soccermdp.domain.teams.bhuman import make_bhuman
 from soccermdp.domain.teams.chaser import make_chaser
 from soccermdp.domain.teams.compact import make_compact
 from soccermdp.domain.teams.dominant import make_dominant
+from soccermdp.domain.teams.fcportugal import make_fcportugal
 from soccermdp.domain.teams.helios import make_helios
 from soccermdp.domain.teams.hulks import make_hulks
 from soccermdp.domain.teams.mdp import (
@@ -22,6 +23,7 @@ from soccermdp.domain.teams.mdp import (
 )
 from soccermdp.domain.teams.naodevils import make_naodevils
 from soccermdp.domain.teams.naoth import make_naoth
+from soccermdp.domain.teams.nubots import make_nubots
 from soccermdp.domain.teams.pressing import make_pressing
 from soccermdp.domain.teams.priority import make_priority
 from soccermdp.domain.teams.robojackets import make_robojackets
@@ -318,6 +320,22 @@ _TEAMS: tuple[TeamSpec, ...] = (
         "held-out pool 3: CMDragons' Skills-Tactics-Plays (a play book chosen by ball position and"
         " possession, roles of tactics: shoot, pass, position for pass, mark, block, defend)",
         make_stp,
+    ),
+    # the fourth held-out pool (docs/evaluation-plan.md, session 10)
+    TeamSpec(
+        "nubots",
+        "held-out pool 4: NUbots' Director soccer (KidSize): the nearest robot walk-kicks the ball at"
+        " their goal (a tackle turned 45 degrees when an opponent has it), the one furthest back"
+        " defends before our penalty area, the others support level with the ball; a goalie in its box"
+        " (code release 2025)",
+        make_nubots,
+    ),
+    TeamSpec(
+        "fcportugal",
+        "held-out pool 4: FC Portugal's 3D base agent (FCPCodebase): the robot nearest the slow ball"
+        " kicks at the goal centre or, an opponent nearer, blocks goal side; the others hold a"
+        " formation stretched with the ball and advanced in possession",
+        make_fcportugal,
     ),
 )
 
