@@ -156,6 +156,57 @@ def test_attacker_tackles_when_an_opponent_has_the_ball() -> None:
     assert anns[2].mode == "attack"
 
 
+def test_the_tackle_waits_for_two_seconds_of_their_possession() -> None:
+    preset = PRESETS["spl2020"]
+    ball = Point(1.0, -1.0)
+    me = Pose(0.0, -1.0)
+    mates = [(1, Pose(-4.2, 0.0)), (3, Pose(-2.0, 1.0))]
+    theirs = [(2, Pose(ball.x + 0.3, ball.y, math.pi))]
+    brain = make_nubots(2, preset, np.random.default_rng(0))
+    modes = {}
+    for k in range(60):  # 6 s at the decision period; the opponent on the ball from 0.1 s to 3 s
+        t = 0.1 * k
+        opps = theirs if 0.05 < t < 3.05 else []
+        _, ann = brain.think(perception(me, ball, mates, opps, number=2, time=t))
+        modes[k] = ann.mode
+    assert modes[0] == "attack"
+    assert all(modes[k] == "attack" for k in range(1, 20))  # their possession held < 2 s
+    assert all(modes[k] == "tackle" for k in range(22, 31))  # held > 2 s: tackle
+    assert all(modes[k] == "tackle" for k in range(31, 50))  # the ball free again for < 2 s
+    assert all(modes[k] == "attack" for k in range(52, 60))
+    # a robot that has not attacked for a long while takes the new proposal at once
+    brain = make_nubots(2, preset, np.random.default_rng(0))
+    _, ann = brain.think(perception(me, ball, mates, [], number=2, time=0.0))
+    assert ann.mode == "attack"
+    _, ann = brain.think(
+        perception(me, ball, [(1, Pose(-4.2, 0.0)), (3, Pose(0.9, -1.0))], number=2, time=0.1)
+    )
+    assert ann.role == "P"
+    _, ann = brain.think(perception(me, ball, mates, theirs, number=2, time=5.0))
+    assert ann.mode == "tackle"
+
+
+def test_the_attacker_kicks_in_the_attacking_third_and_walk_kicks_elsewhere() -> None:
+    preset = PRESETS["spl2020"]
+    f = preset.field
+    for bx, want in (
+        (f.length / 3.0 + 0.2, max(preset.decision.kicks)),
+        (f.length / 3.0 - 0.2, min(preset.decision.kicks)),
+    ):
+        ball = Point(bx, 0.5)
+        own = {1: Pose(-4.2, 0.0), 2: Pose(bx - 0.5, 0.4), 3: Pose(-2.0, 1.0)}
+        ann = _roles("spl2020", own, ball, [])[2]
+        assert ann.mode == "attack"
+        assert ann.chosen_kick is not None
+        assert math.isclose(ann.chosen_kick.target.distance_to(ball), want, abs_tol=1e-9)
+    # the goalie's walk-kick in its box stays the walk-kick
+    hx = f.half_length
+    ann = _roles("spl2020", {1: Pose(-hx + 0.2, 0.0), 2: Pose(0.0, 0.0)}, Point(-hx + 0.5, 0.0), [])[1]
+    assert ann.mode == "keeper-attack"
+    assert ann.chosen_kick is not None
+    assert math.isclose(ann.chosen_kick.target.distance_to(Point(-hx + 0.5, 0.0)), min(preset.decision.kicks))
+
+
 def test_the_goalie_in_the_race_keeps_the_field_players_off_the_ball() -> None:
     f = PRESETS["spl2020"].field
     hx = f.half_length

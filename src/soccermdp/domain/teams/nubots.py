@@ -7,7 +7,9 @@ the files were read one by one, each at the newest stored version, whose commit 
 controller's goalie flag), ``module/purpose/FieldPlayer/src/FieldPlayer.cpp`` (000e89e; the
 2025 Director version: Attack / Defend / Support), ``shared/utility/strategy/soccer_strategy.hpp``
 (the 2025 version with ``get_closest_bot``, ``ball_possession``, ``closest_to_ball_on_team``,
-``furthest_back``), ``module/purpose/Attack/src/Attack.cpp`` (2092899),
+``furthest_back``), ``module/purpose/Attack/src/Attack.cpp`` (the version with ``kick_when``
+and ``confirm_possession``: ``Attack.hpp`` c2116f1, ``Attack.yaml`` 5d13d9a; the index holds 34
+undated versions, the older ones dribble only (2092899) or leave the tackle a "todo" (08aaa53)),
 ``module/strategy/WalkToBall/src/WalkToBall.cpp`` (the version with ``WalkToKickBall``,
 ``TackleBall`` and ``PositionBehindBall``; also e5722eb, the older one),
 ``module/purpose/Defend/src/Defend.cpp`` (f8f0f24) with ``shared/utility/strategy/positioning.hpp``
@@ -26,11 +28,16 @@ controller's goalie flag), ``module/purpose/FieldPlayer/src/FieldPlayer.cpp`` (0
   (least x, 0.1 m ties to the higher number) **defends**; the rest **support**.
 * **Attack** (``Attack.cpp``, ``WalkToKickBall``): walk to behind the ball on the line to their
   goal centre 0.5 m behind the goal line (``goal_target_offset``) and walk on into it: a
-  **walk-kick**, the preset's shortest kick towards that point (the 2025 ``Attack`` emits only
-  ``WalkToKickBall``; its ``KickTo`` is commented out).  When an **opponent has the ball**
-  (``ball_possession``: the robot nearest the ball, opponents included, is an opponent within
-  0.5 m, ``ball_threshold``), it **tackles** (``TackleBall``): the same walk-kick turned 45
-  degrees towards the middle of the field (``heading_offset``, +-pi/4 by the ball's side).
+  **walk-kick**, the preset's shortest kick towards that point.  With the ball in the "attacking
+  third" (``kick_when: AttackingThird``: their field x < -L/3, within L/6 of their goal line)
+  ``KickTo`` runs too and ``PlanKick`` kicks once the ball is at the foot: ours, the preset's
+  longest kick.  When an **opponent has the ball** (``ball_possession``: the robot nearest the
+  ball, opponents included, is an opponent within 0.5 m, ``ball_threshold``), and has had it for
+  more than 2 s as this robot sees it (``confirm_possession``, ``possession_timeout``: the belief
+  swaps once the other proposal has lasted 2 s; the time since the robot last attacked counts in
+  full; ours restarts the count at a swap, where theirs keeps it, so that the next contrary
+  proposal swapped back at once), it **tackles** (``TackleBall``): the same walk-kick (or kick)
+  turned 45 degrees towards the middle of the field (``heading_offset``, +-pi/4 by the ball's side).
 * **Defend** (``Defend.cpp``, ``optimal_pos``): from the front middle of our penalty area (the
   "neutral point"), 10 steps of gradient descent (step 0.01, central differences) on the cost
   3 x the spread of its distances to the opponents in our defending third + 1 x the distance to
@@ -99,6 +106,10 @@ class NubotsParams:
     # WalkToBall.yaml / TackleBall
     goal_target_offset: float = 0.5
     tackle_offset: float = math.pi / 4.0
+    # Attack.yaml: ``kick_when: "AttackingThird"`` (their field x < -L/3: ours > L/3) and
+    # ``possession_timeout: 2`` (s)
+    attacking_third: float = 1.0 / 3.0
+    possession_timeout: float = 2.0
     # Defend.yaml (robot sizes, not scaled)
     clearance: float = 0.5
     equidist_weight: float = 3.0
@@ -135,6 +146,11 @@ def furthest_back(players: list[tuple[int, float]], threshold: float) -> int:
     """``furthest_back``: the least x (ours); within ``threshold`` of it the higher number wins."""
     least = min(x for _, x in players)
     return max(n for n, x in players if abs(x - least) < threshold)
+
+
+def in_attacking_third(field: FieldSpec, ball: Point, params: NubotsParams = DEFAULT_NUBOTS) -> bool:
+    """``kick_when: AttackingThird``: the ball more than L/3 up the field (within L/6 of their goal line)."""
+    return ball.x > params.attacking_third * field.length
 
 
 def include_goalie(field: FieldSpec, ball: Point) -> bool:
@@ -225,6 +241,11 @@ class NubotsBrain(TeamBrain):
         super().__init__(number, preset, rng, body)
         #: the walk-kick: walking into the ball moves it the shortest kick
         self.walk_kick = min(preset.decision.kicks)
+        #: ``Attack::confirm_possession``: our side's possession as the attacker believes it, the
+        #: time the other proposal has been held and when this robot last attacked
+        self.in_possession = False
+        self.possession_duration = 0.0
+        self.last_attack = -math.inf
 
     def play(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
         p, f = self.params, self.field
@@ -248,9 +269,11 @@ class NubotsBrain(TeamBrain):
                 (0, r.pose.point.distance_to(b)) for r in perception.opponents if not r.penalised
             ]
             holder, d = closest(everyone, p.equidistant_threshold)
-            if holder == 0 and d <= p.ball_threshold:
-                return self.tackle(perception, b)
-            return self.walk_to_kick_ball(perception, b, "attack")
+            self.confirm_possession(perception.time, not (holder == 0 and d <= p.ball_threshold))
+            kick = self.max_kick if in_attacking_third(f, b, p) else self.walk_kick
+            if not self.in_possession:
+                return self.tackle(perception, b, kick)
+            return self.walk_to_kick_ball(perception, b, "attack", kick)
         back = [(r.number, r.pose.x) for r in mates if r.number != attacker and not is_goalie(r)]
         if furthest_back(back, p.equidistant_threshold) == me.number:
             opponents = np.array(
@@ -269,21 +292,36 @@ class NubotsBrain(TeamBrain):
             "P", positioning_target=spot, mode="support"
         )
 
+    def confirm_possession(self, now: float, proposal: bool) -> None:
+        """``Attack::confirm_possession``: the belief swaps once the other proposal has been held
+        longer than ``possession_timeout`` (the time since the last attack counts in full)."""
+        elapsed = now - self.last_attack
+        self.last_attack = now
+        if self.in_possession == proposal:
+            self.possession_duration = 0.0
+        else:
+            self.possession_duration += elapsed
+        if self.possession_duration > self.params.possession_timeout:
+            self.in_possession = proposal
+            self.possession_duration = 0.0  # ours: theirs keeps counting (see the module doc)
+
     def walk_to_kick_ball(
-        self, perception: Perception, ball: Point, mode: str
+        self, perception: Perception, ball: Point, mode: str, kick: float | None = None
     ) -> tuple[RobotCommand, Annotation]:
-        """``WalkToKickBall``: line up behind the ball towards the goal target and walk it in."""
+        """``WalkToKickBall``: line up behind the ball towards the goal target and walk it in (or,
+        ``kick`` given, kick it that far: ``KickTo`` in the attacking third)."""
+        distance = self.walk_kick if kick is None else kick
         g = goal_target(self.field, self.params)
         direction = math.atan2(g.y - ball.y, g.x - ball.x)
-        cmd = approach_and_kick(perception, self.body, ball, direction, self.walk_kick)
-        chosen = KickCandidate(ideal_target(ball, direction, self.walk_kick), 1.0)
+        cmd = approach_and_kick(perception, self.body, ball, direction, distance)
+        chosen = KickCandidate(ideal_target(ball, direction, distance), 1.0)
         return cmd, Annotation("K", chosen_kick=chosen, positioning_target=g, mode=mode)
 
-    def tackle(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
-        """``TackleBall``: the walk-kick turned 45 degrees towards the middle of the field."""
+    def tackle(self, perception: Perception, ball: Point, kick: float) -> tuple[RobotCommand, Annotation]:
+        """``TackleBall``: the walk-kick (or the kick) turned 45 degrees towards the middle."""
         direction = tackle_direction(self.field, ball, self.params)
-        cmd = approach_and_kick(perception, self.body, ball, direction, self.walk_kick)
-        chosen = KickCandidate(ideal_target(ball, direction, self.walk_kick), 1.0)
+        cmd = approach_and_kick(perception, self.body, ball, direction, kick)
+        chosen = KickCandidate(ideal_target(ball, direction, kick), 1.0)
         return cmd, Annotation("K", chosen_kick=chosen, mode="tackle")
 
 
