@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -21,7 +22,7 @@ from soccermdp.domain.teams.fcportugal import (
     slow_ball,
 )
 from tests.domain.skills.kinematic import perception
-from tests.domain.teams.test_pool_matches import play
+from tests.domain.teams.test_pool_matches import finite_command, play
 
 STILL = Point(0.0, 0.0)
 FIELDS = [PRESETS[n].field for n in ("spl2009", "spl2020", "spl2023")]
@@ -177,3 +178,66 @@ def test_a_seeded_match_is_deterministic() -> None:
     b, sink_b = play("fcportugal", "nubots", "spl2009", seed=5, duration=20.0)
     assert a == b
     assert [(t, d.key, d.command) for t, d in sink_a.seen] == [(t, d.key, d.command) for t, d in sink_b.seen]
+
+
+def test_with_more_robots_one_active_player_the_rest_on_distinct_formation_spots() -> None:
+    for name, k in (("spl2009", 3), ("spl2020", 5), ("spl2023", 7)):
+        preset = PRESETS[name]
+        f = preset.field
+        s = f.length / 9.0
+        spots = [(-4.2, 0.0), (0.3, 0.2), (-2.6, 1.0), (-0.8, 0.1), (-1.9, -1.0), (1.5, -1.4), (-0.5, 1.4)]
+        own = {n: Pose(x * s, y * s) for n, (x, y) in enumerate(spots[:k], start=1)}
+        ball = Point(0.5 * s, 0.3 * s)
+        opps = [(1, Pose(f.half_length - 0.3, 0.0, math.pi)), (2, Pose(2.0 * s, 0.0, math.pi))]
+        anns = {}
+        for n, pose in own.items():
+            brain = make_fcportugal(n, preset, np.random.default_rng(0))
+            mates = [(m, p) for m, p in own.items() if m != n]
+            _, anns[n] = brain.think(_perc(pose, n, ball, mates, opps))
+        nearest = min(own, key=lambda n: (own[n].point.distance_to(ball), n))
+        assert [n for n, a in anns.items() if a.mode == "kick"] == [nearest]
+        ours = min(p.point.distance_to(ball) for p in own.values())
+        theirs = min(p.point.distance_to(ball) for _, p in opps)
+        others = [n for n in own if n not in (1, nearest)]
+        for n in others:
+            assert anns[n].mode == "formation"
+            assert anns[n].positioning_target == formation_spot(n, f, ball, ours < theirs)
+        targets = {anns[n].positioning_target for n in others}
+        assert len(targets) == len(others)  # FCP's eleven spots are distinct
+        assert anns[1].mode == "init-pos"
+
+
+def test_penalised_robots_are_out_of_the_race() -> None:
+    preset = PRESETS["spl2020"]
+    own = {1: Pose(-4.2, 0.0), 2: Pose(0.8, 0.0), 3: Pose(-1.0, 0.5)}
+    ball = Point(1.0, 0.0)
+    brain = make_fcportugal(3, preset, np.random.default_rng(0))
+    base = _perc(own[3], 3, ball, [(1, own[1]), (2, own[2])], [(2, Pose(3.0, 0.0, math.pi))])
+    _, ann = brain.think(base)
+    assert ann.mode == "formation"  # 2 is nearer the ball
+    mates = tuple(dataclasses.replace(r, penalised=r.number == 2) for r in base.teammates)
+    _, ann = brain.think(dataclasses.replace(base, teammates=mates))
+    assert ann.mode == "kick"  # 2 is penalised: 3 is the active player
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.sampled_from(("spl2009", "spl2020", "spl2023")), st.data(), st.integers(1, 3))
+def test_no_crash_on_the_lines_alone_or_with_team_mates(name: str, data: st.DataObject, n: int) -> None:
+    preset = PRESETS[name]
+    f = preset.field
+    hx, hy = f.half_length, f.half_width
+    ball = data.draw(
+        st.sampled_from([Point(-hx, 0.0), Point(hx, 0.0), Point(-hx, hy), Point(hx, -hy), Point(0.0, hy)])
+    )
+    me = Pose(*data.draw(st.tuples(st.floats(-hx, hx), st.floats(-hy, hy), st.floats(-math.pi, math.pi))))
+    mates = [(m, Pose(-1.0, 0.5 * m - 1.0)) for m in range(1, 4) if m != n and data.draw(st.booleans())]
+    v = Point(*data.draw(st.tuples(st.floats(-3.0, 3.0), st.floats(-3.0, 3.0))))
+    brain = make_fcportugal(n, preset, np.random.default_rng(0))
+    cmd, ann = brain.think(_perc(me, n, ball, mates, [(1, Pose(hx - 0.3, 0.0, math.pi))], v))
+    assert finite_command(cmd)
+    for p in (ann.positioning_target, ann.chosen_kick.target if ann.chosen_kick else None):
+        if p is not None:
+            assert math.isfinite(p.x)
+            assert math.isfinite(p.y)
+    cmd, _ = brain.think(perception(me, None, mates, number=n))  # the ball not seen
+    assert finite_command(cmd)
