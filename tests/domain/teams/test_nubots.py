@@ -90,8 +90,11 @@ def test_with_more_robots_one_attacks_one_defends_the_rest_support() -> None:
         # the plain reference: the nearest field player attacks, the field player furthest back
         # of the others defends, the goalie keeps goal, everyone else supports
         field = [n for n in own if n != 1]
-        attacker = min(field, key=lambda n: own[n].point.distance_to(ball))
-        defender = min((n for n in field if n != attacker), key=lambda n: own[n].x)
+        # (within 0.4 m of the least distance / the least x, the higher number)
+        dist = {n: own[n].point.distance_to(ball) for n in field}
+        attacker = max(n for n in field if dist[n] - min(dist.values()) < 0.4)
+        rest = [n for n in field if n != attacker]
+        defender = max(n for n in rest if own[n].x - min(own[m].x for m in rest) < 0.4)
         assert anns[1].role == "G"
         assert anns[1].mode == "bounded-box"
         assert anns[attacker].role == "K"
@@ -109,6 +112,27 @@ def test_with_more_robots_one_attacks_one_defends_the_rest_support() -> None:
             assert t is not None
             assert math.isclose(t.x, ball.x, abs_tol=1e-9)  # level with the ball
             assert math.isclose(abs(t.y - ball.y), f.width / 4.0, abs_tol=1e-9)
+
+
+def test_team_mates_within_0_4_m_tie_and_the_higher_number_attacks() -> None:
+    ball = Point(0.0, 0.0)
+    # 2 is 0.3 m nearer than 3: a tie, 3 attacks; 2 is the furthest back of the rest
+    own = {1: Pose(-4.2, 0.0), 2: Pose(-0.5, 0.0), 3: Pose(0.8, 0.0), 4: Pose(0.0, 2.0)}
+    anns = _roles("spl2020", own, ball, [])
+    assert [n for n, a in anns.items() if a.role == "K"] == [3]
+    assert anns[2].mode == "defend"
+    assert anns[4].mode == "support"
+    # 0.41 m nearer: no tie, 2 attacks; of 3 (x 0.9) and 4 (x 0) 4 is furthest back and defends
+    own[3] = Pose(0.9, 0.1)
+    anns = _roles("spl2020", own, ball, [])
+    assert [n for n, a in anns.items() if a.role == "K"] == [2]
+    assert anns[4].mode == "defend"
+    assert anns[3].mode == "support"
+    # 3 furthest back but 4 within 0.4 m of it (x 1.1 against 0.9): the higher number defends
+    own[4] = Pose(1.1, 2.0)
+    anns = _roles("spl2020", own, ball, [])
+    assert anns[4].mode == "defend"
+    assert anns[3].mode == "support"
 
 
 def test_attacker_walk_kicks_at_their_goal_centre_behind_the_line() -> None:
@@ -150,7 +174,7 @@ def test_attacker_tackles_when_an_opponent_has_the_ball() -> None:
     ball = Point(1.0, -1.0)
     anns = _roles("spl2020", own, ball, [(2, Pose(ball.x + 0.6, ball.y, math.pi))])
     assert anns[2].mode == "attack"
-    # an opponent level with us (within 0.1 m) and within 0.5 m: the tie goes to us
+    # an opponent level with us (within 0.4 m) and within 0.5 m: the tie goes to us
     near = {1: Pose(-4.2, 0.0), 2: Pose(0.6, -1.0), 3: Pose(-2.0, 1.0)}
     anns = _roles("spl2020", near, ball, [(2, Pose(ball.x + 0.45, ball.y, math.pi))])
     assert anns[2].mode == "attack"

@@ -17,15 +17,16 @@ undated versions, the older ones dribble only (2092899) or leave the tackle a "t
 ``module/purpose/Support/src/Support.cpp`` (2ded983), ``module/purpose/Goalie/src/Goalie.cpp``
 (8cb1247) with ``Goalie.yaml`` (1fad07c) and ``module/strategy/WalkInsideBoundedBox`` (0395973),
 ``module/planning/PlanKick/src/PlanKick.cpp`` (0a34ff5), ``module/strategy/KickToGoal`` (f294516),
-``FieldPlayer.yaml`` (0bf7e5c), ``WalkToBall.yaml`` (0236008).  Their field frame has +x towards
-*their own* goal; everything below is in ours (+x towards the opponents).
+``FieldPlayer.yaml`` (73b18d9: ``ball_threshold`` 0.5, ``equidistant_threshold`` 0.4),
+``WalkToBall.yaml`` (0236008).  Their field frame has +x towards *their own* goal; everything
+below is in ours (+x towards the opponents).
 
 * **Purpose** (``FieldPlayer.cpp``): every field player computes, from its own world model, the
-  team-mate nearest the ball (``closest_to_ball_on_team``; robots within 0.1 m of the nearest
+  team-mate nearest the ball (``closest_to_ball_on_team``; robots within 0.4 m of the nearest
   distance are equal and the higher number wins).  The goalie is left out of that race unless
   the ball is within L/6 of our goal line (their code: field x > L/3, "defending third").  The
   nearest **attacks**; of the others (goalie and attacker left out) the one furthest back
-  (least x, 0.1 m ties to the higher number) **defends**; the rest **support**.
+  (least x, 0.4 m ties to the higher number) **defends**; the rest **support**.
 * **Attack** (``Attack.cpp``, ``WalkToKickBall``): walk to behind the ball on the line to their
   goal centre 0.5 m behind the goal line (``goal_target_offset``) and walk on into it: a
   **walk-kick**, the preset's shortest kick towards that point.  With the ball in the "attacking
@@ -51,7 +52,7 @@ undated versions, the older ones dribble only (2092899) or leave the tackle a "t
   their half, at the box's front edge level with the ball; facing their goal.
 
 Distances on NUbots' KidSize 9 x 6 m field (penalty area 2 m deep) are scaled by L / 9; the
-0.5 m possession and clearance radii, the 0.1 m ties and the descent's step are robot sizes and
+0.5 m possession and clearance radii, the 0.4 m ties and the descent's step are robot sizes and
 are not scaled.
 *Ours / simplified:* the intended rules where the stored files disagree with themselves: the
 stored ``get_closest_bot`` starts its tie-break from the caller (so a far robot could keep
@@ -102,7 +103,8 @@ class NubotsParams:
     penalty_area_length: float = 2.0
     # FieldPlayer.yaml / soccer_strategy.hpp
     ball_threshold: float = 0.5
-    equidistant_threshold: float = 0.1
+    #: FieldPlayer.yaml 73b18d9, the only stored version that sets it (0bf7e5c has none)
+    equidistant_threshold: float = 0.4
     # WalkToBall.yaml / TackleBall
     goal_target_offset: float = 0.5
     tackle_offset: float = math.pi / 4.0
