@@ -325,7 +325,8 @@ _TEAMS: tuple[TeamSpec, ...] = (
     TeamSpec(
         "nubots",
         "held-out pool 4: NUbots' Director soccer (KidSize): the nearest robot walk-kicks the ball at"
-        " their goal (a tackle turned 45 degrees when an opponent has it), the one furthest back"
+        " their goal (kicks it in the last sixth; a tackle turned 45 degrees when an opponent has had"
+        " it 2 s), the one furthest back"
         " defends before our penalty area, the others support level with the ball; a goalie in its box"
         " (code release 2025)",
         make_nubots,
