@@ -69,13 +69,20 @@ def _cmd_decide(args: argparse.Namespace) -> int:
 
     try:
         situation = parse_situation(obj)
+        if args.team is not None:
+            from dataclasses import replace
+
+            from soccermdp.domain.teams.registry import decision_overrides
+
+            overrides = decision_overrides(args.team)
+            situation = replace(situation, params=replace(situation.params, **overrides))  # type: ignore[arg-type]
         decision = decide(situation)
     except InputError as exc:
         _fail("decide", str(exc))
     if args.summary:
         from soccermdp.infra.summary import summary
 
-        print(summary(decision, "<stdin>" if args.file == "-" else args.file))
+        print(summary(decision, "<stdin>" if args.file == "-" else args.file, args.team))
         return 0
     out = decision_to_json(decision)
     json.dump(out, sys.stdout, indent=args.indent, allow_nan=False)
@@ -113,6 +120,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--indent", type=int, default=None, help="pretty-print with this indent")
     p.add_argument(
         "--summary", action="store_true", help="print the decision in a few readable lines instead of JSON"
+    )
+    p.add_argument(
+        "--team",
+        default=None,
+        help="decide as this mdp team does (its decision parameters on top of the situation's, e.g."
+        " best, mdp-aligned, mdp@gamma=0.8); the JSON stays MODEL.md's",
     )
     p.set_defaults(run=_cmd_decide)
 

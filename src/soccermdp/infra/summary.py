@@ -35,13 +35,22 @@ def _kick(k: Kick) -> str:
     )
 
 
-def summary(d: Decision, source: str = "") -> str:
-    """The lines ``decide --summary`` prints (no trailing newline)."""
+def summary(d: Decision, source: str = "", team: str | None = None) -> str:
+    """The lines ``decide --summary`` prints (no trailing newline); ``team``: decided as that
+    team (``decide --team``), whose decision parameters beyond MODEL.md's are listed."""
     s, p = d.situation, d.situation.params
     f = s.field
     head = f"decision{' for ' + source if source else ''}: field {f.length:g} x {f.width:g} m"
     head += f", cell {p.cell:g} m, gamma {p.gamma:g}, {len(p.kicks)} x {p.angles} kicks"
     head += f"; value iteration: {d.value.iterations} sweeps"
+    if team is not None:
+        from soccermdp.domain.teams.registry import decision_overrides
+
+        extra = ", ".join(
+            (k if v else f"no {k}") if isinstance(v, bool) else f"{k} {v:g}"
+            for k, v in decision_overrides(team).items()
+        )
+        head += f"\nas team {team}" + (f": {extra}" if extra else ": MODEL.md's decision")
     by_role: dict[str, list[str]] = {}
     for rid, role in sorted(d.roles.by_id.items()):
         by_role.setdefault(role.value, []).append(str(rid))

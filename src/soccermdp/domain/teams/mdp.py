@@ -23,7 +23,7 @@ sees no opponent decides against an empty opponent team.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from typing import Protocol, runtime_checkable
 
@@ -454,19 +454,31 @@ def make_mdp(number: int, preset: Preset, rng: np.random.Generator, body: BodySp
     return MdpBrain(number, preset, rng, body or preset.body)
 
 
-def mdp_variant(
-    variant: MdpVariant, decision: dict[str, float | bool] | None = None
-) -> Callable[..., MdpBrain]:
+@dataclass(frozen=True)
+class MdpFactory:
+    """A factory for an ablated or re-parametrised mdp team (what :func:`mdp_variant` returns).
+
+    It keeps what it makes readable: ``decision`` (sorted (field, value) pairs) overrides
+    fields of the preset's :class:`DecisionParams`, so ``soccermdp decide --team`` can take one
+    decision as the team would (:func:`~soccermdp.domain.teams.registry.decision_overrides`).
+    """
+
+    variant: MdpVariant
+    decision: tuple[tuple[str, float | bool], ...] = ()
+
+    def __call__(
+        self, number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None
+    ) -> MdpBrain:
+        p = preset
+        if self.decision:
+            p = replace(preset, decision=replace(preset.decision, **dict(self.decision)))  # type: ignore[arg-type]
+        return MdpBrain(number, p, rng, body or p.body, self.variant)
+
+
+def mdp_variant(variant: MdpVariant, decision: dict[str, float | bool] | None = None) -> MdpFactory:
     """A factory for an ablated or re-parametrised mdp team.
 
     ``decision`` overrides fields of the preset's :class:`DecisionParams` (gamma, cell,
     opponent_term, ...): the brain decides with them, the world stays the preset's.
     """
-
-    def make(number: int, preset: Preset, rng: np.random.Generator, body: BodySpec | None = None) -> MdpBrain:
-        p = preset
-        if decision:
-            p = replace(preset, decision=replace(preset.decision, **decision))  # type: ignore[arg-type]
-        return MdpBrain(number, p, rng, body or p.body, variant)
-
-    return make
+    return MdpFactory(variant, tuple(sorted((decision or {}).items())))

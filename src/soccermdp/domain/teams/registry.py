@@ -16,8 +16,11 @@ from soccermdp.domain.teams.hulks import make_hulks
 from soccermdp.domain.teams.mdp import (
     BisectorGuard,
     CoordinatedPositioning,
+    DecisionCoreKick,
+    Eq19Positioning,
     FormationPositioning,
     GoalCentreKick,
+    MdpFactory,
     MdpVariant,
     make_mdp,
     mdp_variant,
@@ -438,3 +441,32 @@ def get_team(name: str) -> TeamSpec:
         return _sweep(name)
     known = ", ".join(t.name for t in _TEAMS)
     raise InputError("team", f"unknown team {name!r} (known: {known})")
+
+
+def decision_overrides(name: str) -> dict[str, float | bool]:
+    """The :class:`~soccermdp.domain.config.DecisionParams` fields team ``name`` sets, for
+    ``soccermdp decide --team``: one decision as that team takes it.
+
+    Only teams whose decision is :func:`~soccermdp.domain.decision.decide`'s qualify: the mdp
+    team and its variants that keep eq. 19's positioning and the decision core's kick and
+    decide with MODEL.md's probabilities (the kicker's commitment and hysteresis act across
+    cycles, the goalie's guard pose is not part of the decision: neither changes one decision).
+    An InputError on key "team" names why a team does not.
+    """
+    spec = get_team(name)
+    if spec.make is make_mdp:
+        return {}
+    if not isinstance(spec.make, MdpFactory):
+        raise InputError(
+            "team", f"{name!r} does not decide with the ball-control MDP (only mdp and its variants do)"
+        )
+    v = spec.make.variant
+    if not isinstance(v.positioning, Eq19Positioning):
+        raise InputError(
+            "team", f"{name!r} positions by {type(v.positioning).__name__}, not the decision's eq. 19"
+        )
+    if not isinstance(v.kicking, DecisionCoreKick):
+        raise InputError("team", f"{name!r} kicks by {type(v.kicking).__name__}, not the decision core")
+    if v.learned:
+        raise InputError("team", f"{name!r} decides with the learned model, not MODEL.md's probabilities")
+    return dict(spec.make.decision)
