@@ -8,11 +8,14 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from soccermdp.domain.config import PRESETS, FieldSpec
 from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.sim.types import BALL_RADIUS, Perception, SeenRobot
 from soccermdp.domain.skills.areas import own_penalty_area
+from soccermdp.domain.teams.helios import roll_times
 from soccermdp.domain.teams.roboteam import (
     ATTACK,
     ATTACKING_PASS,
@@ -36,6 +39,7 @@ from soccermdp.domain.teams.roboteam import (
     goal_target,
     make_roboteam,
     play_score,
+    roll_to_end,
     scale,
     score_pass,
     wall_positions,
@@ -453,3 +457,15 @@ def test_modes_name_play_and_role_distinctly_within_sixteen_characters() -> None
         assert all(len(m) <= 16 for m in modes)
         assert len(set(modes)) == len(modes)
     assert len({mode_of(p, "keeper") for p in ROLES}) == len(ROLES)
+
+
+@settings(max_examples=50, deadline=None)
+@given(
+    st.lists(st.floats(0.0, 20.0), min_size=1, max_size=40),
+    st.floats(0.05, 5.0),
+)
+def test_pass_roll_times_at_once_equal_roll_times_point_by_point(d: list[float], decel: float) -> None:
+    """Regression (session 10): calculate_pass called roll_times once per grid point."""
+    at_once = roll_to_end(np.array(d), decel)
+    one_by_one = [float(roll_times(x, np.array([x]), decel)[0]) for x in d]
+    assert at_once.tolist() == one_by_one
