@@ -127,7 +127,31 @@ def test_slack_matches_the_brute_force_reference(s: KickSamples) -> None:
     for k in range(s.ball.shape[0]):
         robots = [(float(x), float(y)) for x, y, _ in s.opp[k] if not math.isnan(x)]
         want = ref.slack(robots, s.ball[k, 0], s.ball[k, 1], g.end[k, 0], g.end[k, 1], s.distance[k], BODY)
-        assert got[k] == pytest.approx(want, abs=1e-9)
+        assert got[k] == pytest.approx(want, abs=_roll_tolerance(float(s.distance[k])))
+
+
+def _roll_tolerance(dist: float) -> float:
+    """How far two correct evaluations of the ball's time may differ: at the end of the roll
+    (the robot's nearest path point is where the ball stops) the time is
+    (v0 - sqrt(v0^2 - 2 a s)) / a with the root's argument rounding noise of a few eps v0^2,
+    and the root turns that into up to 2 v0 sqrt(eps) / a; elsewhere 1e-9."""
+    a = BODY.deceleration
+    v0 = math.sqrt(2.0 * a * dist)
+    return 1e-9 + 4.0 * v0 * math.sqrt(np.finfo(np.float64).eps) / a
+
+
+def test_slack_at_the_end_of_the_roll_agrees_within_the_roots_conditioning() -> None:
+    """Regression (session 10, a fresh-clone CI run): an opponent 2 m from the ball, nearest to
+    the end of a 0.75 m roll; kernel and reference differed by 2.1e-8 s, the square root of
+    rounding noise at the ball's stop, against a 1e-9 tolerance."""
+    ball = np.array([[0.0, 2.0]])
+    g = ft.kick_geometry(ball, np.array([-1.9]), np.array([0.75]), FIELD)
+    nan = math.nan
+    opp = np.array([[[0.0, 0.0, 0.0], [nan, nan, nan], [nan, nan, nan]]])
+    got = ft.slack(opp, np.ones((1, 3), dtype=bool), ball, g.end, np.array([0.75]), BODY)
+    want = ref.slack([(0.0, 0.0)], 0.0, 2.0, float(g.end[0, 0]), float(g.end[0, 1]), 0.75, BODY)
+    assert abs(float(got[0]) - want) <= _roll_tolerance(0.75)
+    assert _roll_tolerance(0.75) < 2e-7  # still a tight check: the slack is -4.07 s here
 
 
 def test_a_robot_on_the_path_has_time_and_one_far_away_has_none() -> None:
