@@ -39,7 +39,6 @@ from soccermdp.domain.teams.roboteam import (
     goal_target,
     make_roboteam,
     play_score,
-    roll_to_end,
     scale,
     score_pass,
     wall_positions,
@@ -466,6 +465,12 @@ def test_modes_name_play_and_role_distinctly_within_sixteen_characters() -> None
 )
 def test_pass_roll_times_at_once_equal_roll_times_point_by_point(d: list[float], decel: float) -> None:
     """Regression (session 10): calculate_pass called roll_times once per grid point."""
-    at_once = roll_to_end(np.array(d), decel)
+    at_once = roll_times(np.array(d), np.array(d), decel)
     one_by_one = [float(roll_times(x, np.array([x]), decel)[0]) for x in d]
+    # ... and both are the scalar formula on Python floats, as roll_times computed it before
+    plain = []
+    for x in d:
+        v0 = math.sqrt(2.0 * decel * x)
+        plain.append((v0 - math.sqrt(max(v0 * v0 - 2.0 * decel * x, 0.0))) / decel)
+    assert one_by_one == plain
     assert at_once.tolist() == one_by_one

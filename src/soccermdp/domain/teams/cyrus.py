@@ -59,6 +59,7 @@ from soccermdp.domain.teams.helios import (
     HolderChoice,
     best_shot,
     course_margin,
+    roll_times,
     safe_passes,
 )
 from soccermdp.domain.teams.squad import by_distance, face_ball_at, field_players, on_field
@@ -608,8 +609,7 @@ def _margins(
     along = length[:, None] * f[None, :]
     px = ball.x + (targets[:, 0] - ball.x)[:, None] * f[None, :]
     py = ball.y + (targets[:, 1] - ball.y)[:, None] * f[None, :]
-    v0 = np.sqrt(2.0 * deceleration * length)[:, None]  # roll_times, every target at once
-    t_ball = (v0 - np.sqrt(np.maximum(v0 * v0 - 2.0 * deceleration * along, 0.0))) / deceleration
+    t_ball = roll_times(length[:, None], along, deceleration)  # every target at once
     gap = np.hypot(px[:, :, None] - opponents[None, None, :, 0], py[:, :, None] - opponents[None, None, :, 1])
     t_opp = np.maximum(gap - controls[None, None, :], 0.0) / speed
     out: FloatArray = (t_opp - t_ball[:, :, None]).min(axis=(1, 2))

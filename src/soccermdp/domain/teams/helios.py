@@ -133,9 +133,12 @@ class HeliosParams:
 DEFAULT_HELIOS = HeliosParams()
 
 
-def roll_times(distance: float, along: FloatArray, deceleration: float) -> FloatArray:
-    """Seconds for a kick of ideal roll ``distance`` to reach each distance in ``along``."""
-    v0 = math.sqrt(2.0 * deceleration * distance)
+def roll_times(distance: float | FloatArray, along: FloatArray, deceleration: float) -> FloatArray:
+    """Seconds for a kick of ideal roll ``distance`` to reach each distance in ``along``.
+
+    ``distance`` may be an array broadcasting against ``along`` (many kicks at once: cyrus'
+    courses, roboteam's pass grid); the arithmetic per element is the scalar's."""
+    v0 = np.sqrt(2.0 * deceleration * np.asarray(distance))
     disc = np.maximum(v0 * v0 - 2.0 * deceleration * np.minimum(along, distance), 0.0)
     out: FloatArray = (v0 - np.sqrt(disc)) / deceleration
     return out

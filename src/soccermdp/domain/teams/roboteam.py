@@ -107,6 +107,7 @@ from soccermdp.domain.skills.areas import own_penalty_area
 from soccermdp.domain.skills.kick import approach_and_kick
 from soccermdp.domain.teams.aim import Commitment
 from soccermdp.domain.teams.base import TeamBrain, is_goalie
+from soccermdp.domain.teams.helios import roll_times
 from soccermdp.domain.teams.passing import FloatArray
 from soccermdp.domain.teams.squad import face_ball_at, on_field
 from soccermdp.domain.teams.striker import guard, ideal_target
@@ -620,15 +621,6 @@ class PassInfo:
     receiver: int
 
 
-def roll_to_end(d: FloatArray, deceleration: float) -> FloatArray:
-    """Seconds a kick of ideal roll ``d[i]`` takes to get there, for every ``i`` at once:
-    ``helios.roll_times(x, [x])``'s arithmetic elementwise (bit for bit; a per-point call was
-    a third of the team's think time)."""
-    v0 = np.sqrt(2.0 * deceleration * d)
-    out: FloatArray = (v0 - np.sqrt(np.maximum(v0 * v0 - 2.0 * deceleration * d, 0.0))) / deceleration
-    return out
-
-
 def calculate_pass(w: World, profile: ScoreProfile = ATTACKING_PASS) -> PassInfo | None:
     """``calculatePass``: the best valid point of the pass grid, the passer and the receiver."""
     p = w.params
@@ -669,7 +661,7 @@ def calculate_pass(w: World, profile: ScoreProfile = ATTACKING_PASS) -> PassInfo
         ) / (2.0 * 0.1 * math.pi)
         # the roll: our ball's time for a kick of just that length (RoboTeam: the length / its pass speed)
         decel = BallSpec().deceleration
-        roll = roll_to_end(d, decel)
+        roll = roll_times(d, d, decel)  # every point at once
         ball_time = walk + turn + roll
         r_xy = np.array([(q.x, q.y) for q in rec.values()], dtype=np.float64).reshape(-1, 2)
         reach = np.hypot(pts[:, 0][:, None] - r_xy[:, 0], pts[:, 1][:, None] - r_xy[:, 1]).min(axis=1) * mps
