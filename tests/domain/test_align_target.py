@@ -20,7 +20,6 @@ from tests import strategies as strat
 from tests.domain import reference as ref
 
 EXACT = 1e-9
-STRAIGHT_ON = 1e-9
 times = st.floats(0.05, 5.0)
 
 
@@ -56,7 +55,7 @@ def _realigned(
     heading = math.atan2(ty - receiver[1], tx - receiver[0])
     to_goal = math.atan2(0.0 - ty, 0.5 * s.field.length - tx)
     turn = abs(math.atan2(math.sin(to_goal - heading), math.cos(to_goal - heading)))
-    if turn < STRAIGHT_ON:
+    if turn < ref.STRAIGHT_ON:
         return plain_q
     tau = align_time * turn
     t_rem = max(e - d, 0.0) / s.robot_speed

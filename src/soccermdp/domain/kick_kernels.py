@@ -270,13 +270,15 @@ def realigned_q(
     v0, v1 = val.own, val.opp
     half_length = g.half_length
     out = q_us.copy()
+    if receivers.shape[0] == 0:
+        return out  # nobody of ours to take it on
     for k in range(targets.shape[0]):
         if outcomes[k] != Outcome.FIELD:
             continue
         tx = targets[k, 0]
         ty = targets[k, 1]
         e = nearest(opp, tx, ty)
-        if math.isinf(e) or receivers.shape[0] == 0:
+        if math.isinf(e):
             continue  # nobody races: the ball stays ours however long we take
         d = math.inf
         rx = ry = 0.0

@@ -67,6 +67,7 @@ def _cmd_decide(args: argparse.Namespace) -> int:
     from soccermdp.domain.decision import decide
     from soccermdp.infra.jsonio import decision_to_json, parse_situation
 
+    team = None  # (name, its decision parameters) with --team
     try:
         situation = parse_situation(obj)
         if args.team is not None:
@@ -74,15 +75,15 @@ def _cmd_decide(args: argparse.Namespace) -> int:
 
             from soccermdp.domain.teams.registry import decision_overrides
 
-            overrides = decision_overrides(args.team)
-            situation = replace(situation, params=replace(situation.params, **overrides))  # type: ignore[arg-type]
+            team = (args.team, decision_overrides(args.team))
+            situation = replace(situation, params=replace(situation.params, **team[1]))  # type: ignore[arg-type]
         decision = decide(situation)
     except InputError as exc:
         _fail("decide", str(exc))
     if args.summary:
         from soccermdp.infra.summary import summary
 
-        print(summary(decision, "<stdin>" if args.file == "-" else args.file, args.team))
+        print(summary(decision, "<stdin>" if args.file == "-" else args.file, team))
         return 0
     out = decision_to_json(decision)
     json.dump(out, sys.stdout, indent=args.indent, allow_nan=False)

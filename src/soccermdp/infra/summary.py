@@ -10,6 +10,7 @@ goal for us).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 
 from soccermdp.domain.decision import Decision
 from soccermdp.domain.kicking import Kick
@@ -35,22 +36,22 @@ def _kick(k: Kick) -> str:
     )
 
 
-def summary(d: Decision, source: str = "", team: str | None = None) -> str:
-    """The lines ``decide --summary`` prints (no trailing newline); ``team``: decided as that
-    team (``decide --team``), whose decision parameters beyond MODEL.md's are listed."""
+def summary(
+    d: Decision, source: str = "", team: tuple[str, Mapping[str, float | bool]] | None = None
+) -> str:
+    """The lines ``decide --summary`` prints (no trailing newline); ``team``: (name, the decision
+    parameters it set) when decided as that team (``decide --team``), which are listed."""
     s, p = d.situation, d.situation.params
     f = s.field
     head = f"decision{' for ' + source if source else ''}: field {f.length:g} x {f.width:g} m"
     head += f", cell {p.cell:g} m, gamma {p.gamma:g}, {len(p.kicks)} x {p.angles} kicks"
     head += f"; value iteration: {d.value.iterations} sweeps"
     if team is not None:
-        from soccermdp.domain.teams.registry import decision_overrides
-
+        name, overrides = team
         extra = ", ".join(
-            (k if v else f"no {k}") if isinstance(v, bool) else f"{k} {v:g}"
-            for k, v in decision_overrides(team).items()
+            (k if v else f"no {k}") if isinstance(v, bool) else f"{k} {v:g}" for k, v in overrides.items()
         )
-        head += f"\nas team {team}" + (f": {extra}" if extra else ": MODEL.md's decision")
+        head += f"\nas team {name}" + (f": {extra}" if extra else ": MODEL.md's decision")
     by_role: dict[str, list[str]] = {}
     for rid, role in sorted(d.roles.by_id.items()):
         by_role.setdefault(role.value, []).append(str(rid))
