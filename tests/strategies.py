@@ -420,3 +420,25 @@ def cost_matrices(draw: st.DrawFn, max_n: int = 5) -> np.ndarray:
     n = draw(st.integers(1, max_n))
     vals = draw(st.lists(st.floats(0.0, 100.0, allow_nan=False), min_size=n * n, max_size=n * n))
     return np.array(vals, dtype=np.float64).reshape(n, n)
+
+
+#: (preset name, robot number, ball, the robot's pose, team-mates (number, pose)): :func:`line_scenes`.
+LineScene = tuple[str, int, Point, Pose, list[tuple[int, Pose]]]
+
+
+@st.composite
+def line_scenes(draw: st.DrawFn) -> LineScene:
+    """A pool team's edge case: (preset name, the robot's number 1..3, the ball on a goal line, a
+    corner or a touch line of that preset's field, the robot's pose anywhere on it, some of its
+    team-mates 1..3 at fixed spots)."""
+    from soccermdp.domain.config import PRESETS
+
+    name = draw(st.sampled_from(("spl2009", "spl2020", "spl2023")))
+    n = draw(st.integers(1, 3))
+    f = PRESETS[name].field
+    hx, hy = f.half_length, f.half_width
+    lines = [Point(-hx, 0.0), Point(hx, 0.0), Point(-hx, hy), Point(hx, -hy), Point(0.0, hy)]
+    ball = draw(st.sampled_from(lines))
+    me = Pose(*draw(st.tuples(st.floats(-hx, hx), st.floats(-hy, hy), st.floats(-math.pi, math.pi))))
+    mates = [(m, Pose(-1.0, 0.5 * m - 1.0)) for m in range(1, 4) if m != n and draw(st.booleans())]
+    return name, n, ball, me, mates

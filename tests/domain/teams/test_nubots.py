@@ -23,6 +23,7 @@ from soccermdp.domain.teams.nubots import (
     support_spot,
     tackle_direction,
 )
+from tests import strategies as strat
 from tests.domain.skills.kinematic import perception
 from tests.domain.teams.test_pool_matches import finite_command, play
 
@@ -372,16 +373,11 @@ def test_penalised_robots_are_out_of_the_race_and_the_roles() -> None:
 
 
 @settings(max_examples=60, deadline=None)
-@given(st.sampled_from(("spl2009", "spl2020", "spl2023")), st.data(), st.integers(1, 3))
-def test_no_crash_on_the_lines_alone_or_with_team_mates(name: str, data: st.DataObject, n: int) -> None:
+@given(strat.line_scenes())
+def test_no_crash_on_the_lines_alone_or_with_team_mates(scene: strat.LineScene) -> None:
+    name, n, ball, me, mates = scene
     preset = PRESETS[name]
-    f = preset.field
-    hx, hy = f.half_length, f.half_width
-    ball = data.draw(
-        st.sampled_from([Point(-hx, 0.0), Point(hx, 0.0), Point(-hx, hy), Point(hx, -hy), Point(0.0, hy)])
-    )
-    me = Pose(*data.draw(st.tuples(st.floats(-hx, hx), st.floats(-hy, hy), st.floats(-math.pi, math.pi))))
-    mates = [(m, Pose(-1.0, 0.5 * m - 1.0)) for m in range(1, 4) if m != n and data.draw(st.booleans())]
+    hx = preset.field.half_length
     brain = make_nubots(n, preset, np.random.default_rng(0))
     cmd, ann = brain.think(perception(me, ball, mates, [(1, Pose(hx - 0.3, 0.0, math.pi))], number=n))
     assert finite_command(cmd)
