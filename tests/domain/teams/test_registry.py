@@ -28,7 +28,8 @@ OPP = [(1, Pose(2.7, 0.0, 3.1)), (2, Pose(0.9, -0.2, 3.0)), (3, Pose(1.5, 1.1, -
 def test_lists_the_five_teams_then_the_improvements_then_the_ablations_then_the_pool() -> None:
     assert [t.name for t in list_teams()] == [
         *NAMES, "mdp-robust", "mdp-blocking", "mdp-committed", "mdp-aligned", "mdp-closeblock",
-        "mdp-support", "mdp-nobox", "mdp-duel", "mdp-duel-ours", "mdp-ready", "mdp-keeper", "mdp-intercept",
+        "mdp-support", "mdp-nobox", "mdp-duel", "mdp-duel-ours", "mdp-ready", "mdp-lineup",
+        "mdp-keeper", "mdp-intercept",
         "mdp-keeper-intercept", "mdp-shooter",
         "mdp-coord",
         "mdp-learned", "mdp-learned-shots",
@@ -87,3 +88,13 @@ def test_brains_think_deterministically(name: str) -> None:
     assert runs[0] == runs[1]
     # the goalie is robot 1 in every team
     assert all(ann.role == "G" for cmd, ann in runs[0][0::3])
+
+
+def test_lineup_is_nobox_with_the_measured_lining_up_time() -> None:
+    """mdp-lineup changes one number of mdp-nobox's decision: the seconds per radian."""
+    from soccermdp.domain.teams import registry
+    from soccermdp.domain.teams.registry import decision_overrides
+
+    nobox, lineup = decision_overrides("mdp-nobox"), decision_overrides("mdp-lineup")
+    assert lineup == {**nobox, "align_time": registry.LINEUP_TIME}
+    assert nobox["align_time"] < registry.LINEUP_TIME

@@ -71,6 +71,13 @@ CLOSE_BLOCK_REACH = 0.5
 #: ~80 degree turn; docs/results.md), not tuned on results.
 ALIGN_TIME = 1.5
 
+#: Seconds per radian the approach skill needs to line a kick up, for ``mdp-lineup``: measured in
+#: the engine under realistic noise (a standing start 0.2-2 m behind the ball facing it, turns of
+#: 30-180 degrees, the extra time over a kick straight on, a line through the origin;
+#: ``docs/results/session11/scripts/lineup.py``, 2.2-2.5 s at every start distance), not tuned on
+#: results.  ``ALIGN_TIME`` was read from match logs' approaches (docs/results.md).
+LINEUP_TIME = 2.36
+
 #: ``mdp-intercept``: a robot stops a kick when its centre comes within body + ball radius of
 #: the ball's path (0.1525 m), closing in at walking speed (0.2 m/s, a NAO's ``max_forward``)
 #: for as long as the ball takes to get there.  Both are the simulated bodies' own numbers,
@@ -188,6 +195,13 @@ _TEAMS: tuple[TeamSpec, ...] = (
         " opponent walks up, so a weak kick back at our goal is no free possession (session 10;"
         " docs/model.md)",
         mdp_variant(MdpVariant(), {**SUPPORT, "own_box_theirs": True, "align_at_target": True}),
+    ),
+    TeamSpec(
+        "mdp-lineup",
+        f"mdp-nobox whose kicker prices lining up at the ball by the approach skill's measured time,"
+        f" {LINEUP_TIME:g} s per radian (mdp-nobox: {ALIGN_TIME:g}), racing the nearest opponent"
+        " (session 11; docs/model.md)",
+        mdp_variant(MdpVariant(), {**SUPPORT, "own_box_theirs": True, "align_time": LINEUP_TIME}),
     ),
     TeamSpec(
         "mdp-keeper",
