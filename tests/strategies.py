@@ -300,6 +300,8 @@ def with_params(c: Case, **changes: Any) -> Case:
 any_float = st.floats(allow_nan=True, allow_infinity=True, allow_subnormal=True)
 #: A finite float of the size the simulator meets (m, m/s, rad), exact zeros often.
 small_float = st.one_of(st.just(0.0), st.floats(-3.0, 3.0))
+#: Seconds a radian of lining up (``DecisionParams.align_time``), from quick to slow.
+align_times = st.floats(0.05, 5.0)
 
 
 # ------------------------------------------------------------- opponent pool scenes

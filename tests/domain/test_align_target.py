@@ -8,7 +8,6 @@ from dataclasses import replace
 import numpy as np
 import pytest
 from hypothesis import given, settings
-from hypothesis import strategies as st
 
 from soccermdp.domain.config import PRESETS, DecisionParams
 from soccermdp.domain.decision import decide, receivers
@@ -20,7 +19,7 @@ from tests import strategies as strat
 from tests.domain import reference as ref
 
 EXACT = 1e-9
-times = st.floats(0.05, 5.0)
+times = strat.align_times
 
 
 def _with(s: Situation, on: bool, align_time: float, own_box: bool = False) -> Situation:
