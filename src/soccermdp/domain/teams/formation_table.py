@@ -18,9 +18,45 @@ from __future__ import annotations
 
 import numpy as np
 import numpy.typing as npt
+from numba import njit
 from scipy.spatial import Delaunay
 
 FloatArray = npt.NDArray[np.float64]
+
+#: A ball whose barycentric coordinates in one triangle are all at least this is strictly
+#: inside it, far beyond scipy's tolerance (100 x machine epsilon), so scipy's search could
+#: not return another triangle: :func:`_strictly_inside` answers, else scipy does.
+INSIDE_MARGIN = 1e-9
+#: ... provided no triangle is this many times taller than another (a barycentric coordinate
+#: scales a distance by the triangle's height); a table beyond it always asks scipy.
+HEIGHT_RATIO = 1e4
+
+
+@njit(cache=True)
+def _strictly_inside(transform: FloatArray, u: float, v: float, margin: float) -> int:
+    """The first triangle whose barycentric coordinates of (u, v) are all >= ``margin``; -1 if none.
+
+    ``transform`` is scipy's (n, 3, 2) barycentric transform; a degenerate triangle's NaN rows
+    fail every comparison.  The coordinates only decide *which* triangle: the weights are
+    computed afterwards exactly as before, with scipy's transform and numpy's product.
+    """
+    for s in range(transform.shape[0]):
+        du = u - transform[s, 2, 0]
+        dv = v - transform[s, 2, 1]
+        b0 = transform[s, 0, 0] * du + transform[s, 0, 1] * dv
+        b1 = transform[s, 1, 0] * du + transform[s, 1, 1] * dv
+        if b0 >= margin and b1 >= margin and 1.0 - b0 - b1 >= margin:
+            return s
+    return -1
+
+
+def _height_ratio(points: FloatArray, simplices: np.ndarray) -> float:
+    """The tallest triangle's smallest height over the flattest one's (inf if one is degenerate)."""
+    a, b, c = (points[simplices[:, i]] for i in range(3))
+    area2 = np.abs((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]))
+    longest = np.maximum.reduce([np.hypot(*(b - a).T), np.hypot(*(c - b).T), np.hypot(*(a - c).T)])
+    heights = area2 / longest
+    return float(heights.max() / heights.min()) if heights.min() > 0.0 else float("inf")
 
 
 class FormationTable:
@@ -36,6 +72,9 @@ class FormationTable:
         self.balls = b
         self.positions = p
         self.triangulation = Delaunay(b)
+        tri = self.triangulation
+        self._transform = np.ascontiguousarray(tri.transform)
+        self._fast = bool(np.all(np.isfinite(self._transform))) and _height_ratio(b, tri.simplices) < HEIGHT_RATIO
         self._lo = b.min(axis=0)
         self._hi = b.max(axis=0)
         lo_u, lo_v = self._lo.tolist()
@@ -58,7 +97,11 @@ class FormationTable:
         numpy's and scipy's.  Bit for bit the numpy version (its reference in
         tests/domain/teams/test_helios.py); kept because it earns its keep (issue 16, session
         8: the formation was a tenth of a helios v helios match at 7 v 7, mostly numpy's
-        per-call overhead on 2- and 3-element arrays).
+        per-call overhead on 2- and 3-element arrays).  The triangle itself comes from a
+        compiled scan when the ball is strictly inside one (:data:`INSIDE_MARGIN`), where
+        scipy's directed search can only find the same one, and from scipy otherwise (issue
+        16, session 11: ``find_simplex`` cost ~200 us a call, most of it Python-level
+        overhead, on cyrus' 32-triangle tables).
         """
         u, v = ball
         lo_u, lo_v = self._lo_xy
@@ -69,7 +112,9 @@ class FormationTable:
         v = v if (v != v or v < hi_v) else hi_v
         q = np.array([u, v])
         tri = self.triangulation
-        s = int(tri.find_simplex(q[None, :])[0])
+        s = _strictly_inside(self._transform, u, v, INSIDE_MARGIN) if self._fast else -1
+        if s < 0:  # on an edge, outside the hull or NaN: scipy's own search decides
+            s = int(tri.find_simplex(q[None, :])[0])
         if s < 0:
             k = int(np.argmin(np.sum((self.balls - q) ** 2, axis=1)))
             return np.array([k, k, k]), np.array([1.0, 0.0, 0.0])
