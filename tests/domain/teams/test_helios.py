@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 
 from soccermdp.domain.config import PRESETS
 from soccermdp.domain.frame import Point, Pose
+from soccermdp.domain.teams.cyrus import TABLES as CYRUS_TABLES
 from soccermdp.domain.teams.formation_table import FormationTable
 from soccermdp.domain.teams.helios import (
     _MIRROR,
@@ -282,20 +283,44 @@ def reference_interpolate(table: FormationTable, ball: tuple[float, float]) -> n
     return out
 
 
-def test_formation_interpolation_is_the_numpy_one_bit_for_bit() -> None:
+@pytest.mark.parametrize("name", ["helios", *CYRUS_TABLES])
+def test_formation_interpolation_is_the_numpy_one_bit_for_bit(name: str) -> None:
+    """The compiled triangle scan (issue 16, session 11) and the Python-float arithmetic
+    (session 8) give scipy's triangle and numpy's weights bit for bit: random balls, the
+    samples, every edge's midpoint (shared by two triangles: scipy's tie) and centroid,
+    points a hair off an edge on either side, outside the box, and NaN."""
+    table = TABLE if name == "helios" else CYRUS_TABLES[name]
+    assert table._fast  # the scan is in use on the tables the teams play with
     rng = np.random.default_rng(16)
     balls = rng.uniform(-1.4, 1.4, (20000, 2)).tolist()
-    balls += TABLE.balls.tolist()  # the samples themselves
-    simplices = TABLE.triangulation.simplices
+    balls += table.balls.tolist()  # the samples themselves
+    simplices = table.triangulation.simplices
     for a, b, c in simplices.tolist():  # edge midpoints and centroids
-        pa, pb, pc = TABLE.balls[a], TABLE.balls[b], TABLE.balls[c]
-        balls += [((pa + pb) / 2).tolist(), ((pb + pc) / 2).tolist(), ((pa + pb + pc) / 3).tolist()]
+        pa, pb, pc = table.balls[a], table.balls[b], table.balls[c]
+        mid = (pa + pb) / 2
+        off = np.array([-(pb - pa)[1], (pb - pa)[0]])  # across the edge
+        balls += [mid.tolist(), ((pb + pc) / 2).tolist(), ((pa + pb + pc) / 3).tolist()]
+        balls += [(mid + k * off).tolist() for k in (1e-12, -1e-12, 1e-9, -1e-9, 1e-7, -1e-7)]
     balls += [(1.0, 1.0), (-1.0, -1.0), (0.0, 0.0), (-0.0, 0.0), (5.0, -5.0), (1e-300, -1e-300)]
+    balls += [(math.nan, 0.0), (0.0, math.nan)]
     for u, v in balls:
-        idx, w = TABLE.weights((u, v))
-        ridx, rw = reference_weights(TABLE, (u, v))
+        idx, w = table.weights((u, v))
+        ridx, rw = reference_weights(table, (u, v))
         assert idx.tolist() == ridx.tolist()
         assert w.tobytes() == rw.tobytes()
-        got, want = TABLE.interpolate((u, v)), reference_interpolate(TABLE, (u, v))
+        got, want = table.interpolate((u, v)), reference_interpolate(table, (u, v))
         assert (got.shape, got.dtype) == (want.shape, want.dtype)
         assert got.tobytes() == want.tobytes()
+
+
+def test_a_table_with_a_skinny_triangle_asks_scipy_every_time() -> None:
+    """A barycentric margin is only a distance margin when no triangle is much flatter than
+    another: a sliver (height 1e-6 of the others') turns the compiled scan off, and the
+    weights stay scipy's and numpy's."""
+    balls = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0], [0.5, 1e-6]])
+    table = FormationTable(balls, np.stack([balls, -balls], axis=1))
+    assert not table._fast
+    for u, v in np.random.default_rng(3).uniform(0.0, 1.0, (500, 2)).tolist():
+        idx, w = table.weights((u, v))
+        ridx, rw = reference_weights(table, (u, v))
+        assert (idx.tolist(), w.tobytes()) == (ridx.tolist(), rw.tobytes())

@@ -74,7 +74,8 @@ class FormationTable:
         self.triangulation = Delaunay(b)
         tri = self.triangulation
         self._transform = np.ascontiguousarray(tri.transform)
-        self._fast = bool(np.all(np.isfinite(self._transform))) and _height_ratio(b, tri.simplices) < HEIGHT_RATIO
+        finite = bool(np.all(np.isfinite(self._transform)))
+        self._fast = finite and _height_ratio(b, tri.simplices) < HEIGHT_RATIO
         self._lo = b.min(axis=0)
         self._hi = b.max(axis=0)
         lo_u, lo_v = self._lo.tolist()
