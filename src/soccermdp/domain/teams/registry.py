@@ -12,6 +12,7 @@ from soccermdp.domain.teams.cyrus import make_cyrus
 from soccermdp.domain.teams.dominant import make_dominant
 from soccermdp.domain.teams.fcportugal import make_fcportugal
 from soccermdp.domain.teams.helios import make_helios
+from soccermdp.domain.teams.htwk import make_htwk
 from soccermdp.domain.teams.hulks import make_hulks
 from soccermdp.domain.teams.mdp import (
     BisectorGuard,
@@ -368,6 +369,14 @@ _TEAMS: tuple[TeamSpec, ...] = (
         " shot as the second action) rated by Gliders2d's Voronoi field evaluator less a danger term,"
         " three formations by possession, blocking and unmarking (Cyrus2D base 2024)",
         make_cyrus,
+    ),
+    # the fifth held-out pool (docs/evaluation-plan.md, session 11)
+    TeamSpec(
+        "htwk",
+        "held-out pool 5: Nao-Team HTWK's 2016 team strategy: the nearest robot seeing the ball"
+        " strikes (passes to the mate 2.5 m ahead, dribbles, near the goal shoots), the others rate"
+        " a grid of cells round an attacking or defending spot and walk to the best (HTWKStrategy)",
+        make_htwk,
     ),
 )
 
