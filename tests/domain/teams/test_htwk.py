@@ -13,11 +13,9 @@ from soccermdp.domain.config import PRESETS, FieldSpec
 from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.sim.types import Annotation, GamePhase, Perception
 from soccermdp.domain.teams.htwk import (
-    atk_valuation,
     attackers,
     best_cell,
     candidates,
-    def_valuation,
     goal_aim,
     is_attacker,
     keep_striker,
@@ -27,6 +25,7 @@ from soccermdp.domain.teams.htwk import (
     pick_striker,
     play_mode,
     should_pass,
+    valuation,
 )
 from tests import strategies as strat
 from tests.domain.skills.kinematic import perception
@@ -128,9 +127,9 @@ def test_ratings_are_htwk_valuations(f: FieldSpec, data: st.DataObject) -> None:
     mode = data.draw(st.booleans())
     s = f.length / 9.0
     arr = np.array(mates, dtype=np.float64).reshape(-1, 2)
-    for fix, ours, ref in ((2.0 * s, atk_valuation, _ref_atk), (-2.0 * s, def_valuation, _ref_def)):
+    for fix, ref in ((2.0 * s, _ref_atk), (-2.0 * s, _ref_def)):
         pts = candidates(fix, f)
-        got = ours(pts, me, arr, ball, mode, f)
+        got = valuation(fix > 0.0, pts, me, arr, ball, mode, f)
         want = [ref((float(x), float(y)), me, mates, ball, mode, f) for x, y in pts]
         assert np.allclose(got, want, rtol=1e-9, atol=1e-9)
         # the chosen cell is the first least one of their loop

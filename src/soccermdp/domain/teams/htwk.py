@@ -52,6 +52,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from soccermdp.domain.config import FieldSpec, Preset
 from soccermdp.domain.frame import Point, Pose
@@ -176,95 +177,104 @@ def candidates(fix_x: float, field: FieldSpec, params: HtwkParams = DEFAULT_HTWK
     return out
 
 
-def nearest_neighbour(points: FloatArray, mates: FloatArray) -> FloatArray:
-    """``nearNeighbor``: each point's distance to the nearest team-mate (inf with none)."""
-    if mates.shape[0] == 0:
-        return np.full(points.shape[0], np.inf)
-    d = np.hypot(points[:, None, 0] - mates[None, :, 0], points[:, None, 1] - mates[None, :, 1])
-    out: FloatArray = d.min(axis=1)
-    return out
-
-
-def _border(points: FloatArray, field: FieldSpec, params: HtwkParams, s: Scale) -> FloatArray:
-    hx, hy = field.half_length, field.half_width
-    to_border = np.minimum(
-        np.maximum(0.0, hx - np.abs(points[:, 0])), np.maximum(0.0, hy - np.abs(points[:, 1]))
-    )
-    r = params.max_border_radius * s.d
-    out: FloatArray = np.maximum(0.0, (r - to_border) / r)
-    return out
-
-
-def atk_valuation(
-    points: FloatArray,
-    me: Point,
+@njit(cache=True)
+def _rate(
+    attack: bool,
+    pts: FloatArray,
+    me_x: float,
+    me_y: float,
     mates: FloatArray,
-    ball: Point,
-    mode: bool,
-    field: FieldSpec,
-    params: HtwkParams = DEFAULT_HTWK,
-) -> FloatArray:
-    """``getATKValuation`` at each row of ``points`` (the least is best)."""
-    s = scale(field, params)
-    border = _border(points, field, params, s)
-    dy = params.distance_to_y * s.y
-    mid = np.maximum(0.0, (np.abs(points[:, 1]) - dy) / dy)
-    pass_d = params.pass_avg_distance * s.d
-    nei = np.maximum(0.0, (pass_d - nearest_neighbour(points, mates)) / pass_d)
-    ball_d = np.hypot(points[:, 0] - ball.x, points[:, 1] - ball.y)
-    max_ball = np.maximum(0.0, (ball_d - pass_d) / pass_d)
-    walk = np.hypot(points[:, 0] - me.x, points[:, 1] - me.y) / field.width
-    goal_d = params.goal_avg_distance * s.x
-    goal_border = np.abs((goal_d - np.maximum(0.0, field.half_length - np.abs(points[:, 0]))) / goal_d)
-    ball_weight = 2.0 if mode else 4.0
-    out: FloatArray = 3 * border + 3 * nei + ball_weight * max_ball + goal_border + 2 * walk + mid
-    return out
-
-
-def def_valuation(
-    points: FloatArray,
-    me: Point,
-    mates: FloatArray,
-    ball: Point,
-    mode: bool,
-    field: FieldSpec,
-    params: HtwkParams = DEFAULT_HTWK,
-) -> FloatArray:
-    """``getDEFValuation`` at each row of ``points`` (the least is best)."""
-    s = scale(field, params)
-    w = field.width
-    border = _border(points, field, params, s)
-    unit = params.def_neighbour * s.d
-    nei = np.maximum(0.0, (unit - nearest_neighbour(points, mates)) / unit)
-    walk = np.hypot(points[:, 0] - me.x, points[:, 1] - me.y) / w
-    ball_d = np.hypot(points[:, 0] - ball.x, points[:, 1] - ball.y)
-    ball_v = np.maximum(0.0, (ball_d - params.def_ball * s.d) / w)
-    # betweenBallnGoal: the distance to the segment goal -> ball, 10 off its ends
-    gx = -(field.half_length + params.goal_behind * s.x)
-    abx, aby = ball.x - gx, ball.y
-    apx, apy = points[:, 0] - gx, points[:, 1]
+    ball_x: float,
+    ball_y: float,
+    c: FloatArray,
+    out: FloatArray,
+) -> None:  # pragma: no cover - compiled
+    """``getATKValuation`` (``attack``) or ``getDEFValuation`` of every cell into ``out``: their
+    loops, one cell at a time (a numpy version with two dozen temporaries cost ~250 us a think
+    at 7 v 7).  ``c``: the scaled constants of :func:`_constants`, in its order."""
+    hx, hy, w, border_r, dy, pass_d, goal_d, unit, def_ball, gx, off_seg, near, bw = c
+    abx = ball_x - gx
+    aby = ball_y
     ab2 = abx * abx + aby * aby
-    with np.errstate(divide="ignore", invalid="ignore"):
-        lam = (apx * abx + apy * aby) / ab2
-        perp = np.hypot(points[:, 0] - (gx + lam * abx), points[:, 1] - lam * aby) / w
-    between = np.where((lam > 0.0) & (lam < 1.0), perp, params.off_segment)
-    # betweenFriends: a team-mate within 1.5 m of me beside the way from the cell to me
-    friends = np.zeros(points.shape[0])
-    near = params.friends_radius * s.d
-    for mx, my in mates:
-        if math.hypot(me.x - mx, me.y - my) >= near:
+    for i in range(pts.shape[0]):
+        x = pts[i, 0]
+        y = pts[i, 1]
+        to_border = min(max(0.0, hx - abs(x)), max(0.0, hy - abs(y)))
+        border = max(0.0, (border_r - to_border) / border_r)
+        nearest = math.inf
+        for k in range(mates.shape[0]):
+            nearest = min(nearest, math.hypot(x - mates[k, 0], y - mates[k, 1]))
+        walk = math.hypot(x - me_x, y - me_y) / w
+        ball_d = math.hypot(x - ball_x, y - ball_y)
+        if attack:
+            mid = max(0.0, (abs(y) - dy) / dy)
+            nei = max(0.0, (pass_d - nearest) / pass_d)
+            max_ball = max(0.0, (ball_d - pass_d) / pass_d)
+            goal_border = abs((goal_d - max(0.0, hx - abs(x))) / goal_d)
+            out[i] = 3 * border + 3 * nei + bw * max_ball + goal_border + 2 * walk + mid
             continue
-        bx, by = me.x - points[:, 0], me.y - points[:, 1]
-        px, py = mx - points[:, 0], my - points[:, 1]
-        b2 = bx * bx + by * by
-        with np.errstate(divide="ignore", invalid="ignore"):
-            lf = (px * bx + py * by) / b2
-            diff = np.hypot(mx - (points[:, 0] + lf * bx), my - (points[:, 1] + lf * by))
-        friends += np.where((lf > 0.0) & (lf < 1.0), np.maximum(0.0, 1.0 - diff / w), 0.0)
-    ball_weight = 6.0 if mode else 2.0
-    out: FloatArray = (
-        3 * border + 2 * walk + 4 * nei + 6 * between + ball_weight * ball_v + 3 * friends
+        nei = max(0.0, (unit - nearest) / unit)
+        ball_v = max(0.0, (ball_d - def_ball) / w)
+        lam = ((x - gx) * abx + y * aby) / ab2 if ab2 > 0.0 else math.nan
+        inside = lam > 0.0 and lam < 1.0
+        between = math.hypot(x - (gx + lam * abx), y - lam * aby) / w if inside else off_seg
+        friends = 0.0
+        for k in range(mates.shape[0]):
+            mx = mates[k, 0]
+            my = mates[k, 1]
+            bx = me_x - x
+            by = me_y - y
+            b2 = bx * bx + by * by
+            if b2 == 0.0 or math.hypot(me_x - mx, me_y - my) >= near:
+                continue  # 0 / 0 in theirs: the comparisons with NaN fail
+            lf = ((mx - x) * bx + (my - y) * by) / b2
+            if lf > 0.0 and lf < 1.0:
+                diff = math.hypot(mx - (x + lf * bx), my - (y + lf * by))
+                friends += max(0.0, 1.0 - diff / w)
+        out[i] = 3 * border + 2 * walk + 4 * nei + 6 * between + bw * ball_v + 3 * friends
+
+
+def _constants(attack: bool, mode: bool, field: FieldSpec, params: HtwkParams) -> FloatArray:
+    """The kernel's constants on our field (see :class:`HtwkParams` for their source lines)."""
+    s = scale(field, params)
+    # ballWeight: ATK 2 (4 defending), DEF 2 (6 attacking)
+    bw = (2.0 if mode else 4.0) if attack else (6.0 if mode else 2.0)
+    return np.array(
+        [
+            field.half_length,
+            field.half_width,
+            field.width,  # FIELD_WIDTH, the normaliser
+            params.max_border_radius * s.d,
+            params.distance_to_y * s.y,
+            params.pass_avg_distance * s.d,
+            params.goal_avg_distance * s.x,
+            params.def_neighbour * s.d,
+            params.def_ball * s.d,
+            -(field.half_length + params.goal_behind * s.x),
+            params.off_segment,
+            params.friends_radius * s.d,
+            bw,
+        ]
     )
+
+
+def valuation(
+    attack: bool,
+    points: FloatArray,
+    me: Point,
+    mates: FloatArray,
+    ball: Point,
+    mode: bool,
+    field: FieldSpec,
+    params: HtwkParams = DEFAULT_HTWK,
+) -> FloatArray:
+    """``getATKValuation`` (``attack``) or ``getDEFValuation`` at each row of ``points`` (the
+    least is best); ``mates`` (k, 2) every other robot of ours on the field."""
+    out = np.empty(points.shape[0])
+    pts = np.ascontiguousarray(points, dtype=np.float64)
+    m = np.ascontiguousarray(mates, dtype=np.float64).reshape(-1, 2)
+    c = _constants(attack, mode, field, params)
+    _rate(attack, pts, me.x, me.y, m, ball.x, ball.y, c, out)
     return out
 
 
@@ -276,13 +286,14 @@ def best_cell(
     mode: bool,
     field: FieldSpec,
     params: HtwkParams = DEFAULT_HTWK,
+    grid: FloatArray | None = None,
 ) -> Point:
-    """The cell of the least rating round the fixed spot (the first of equals, as their loop)."""
+    """The cell of the least rating round the fixed spot (the first of equals, as their loop);
+    ``grid``: :func:`candidates` of that spot, if the caller keeps it."""
     s = scale(field, params)
     fix_x = params.fix_x * s.x if attack else -params.fix_x * s.x
-    pts = candidates(fix_x, field, params)
-    rate = atk_valuation if fix_x >= 0.0 else def_valuation
-    v = rate(pts, me, mates, ball, mode, field, params)
+    pts = candidates(fix_x, field, params) if grid is None else grid
+    v = valuation(fix_x >= 0.0, pts, me, mates, ball, mode, field, params)
     k = int(np.argmin(v))
     return Point(float(pts[k, 0]), float(pts[k, 1]))
 
@@ -375,6 +386,10 @@ class HtwkBrain(TeamBrain):
         self.last_decision = "none"
         self.last_pass_pos: Point | None = None
         self.pass_order: Point | None = None
+        sx = scale(self.field, self.params).x
+        #: the two grids of ``play`` (case WALK), attacking and defending
+        fix = self.params.fix_x * sx
+        self.grids = {a: candidates(fix if a else -fix, self.field, self.params) for a in (True, False)}
 
     def think(self, perception: Perception) -> tuple[RobotCommand, Annotation]:
         if perception.our_kickoff:
@@ -423,7 +438,7 @@ class HtwkBrain(TeamBrain):
         mates = np.array(
             [(r.pose.x, r.pose.y) for r in alive if r.number != me.number], dtype=np.float64
         ).reshape(-1, 2)
-        spot = best_cell(attack, me.pose.point, mates, b, mode, f, p)
+        spot = best_cell(attack, me.pose.point, mates, b, mode, f, p, self.grids[attack])
         spot = on_field(spot, f.half_length, f.half_width, 0.05)
         return face_ball_at(perception, self.body, spot, b), Annotation(
             "P", positioning_target=spot, mode="attack" if attack else "defend"
