@@ -23,12 +23,13 @@ F. Mewes' bachelor thesis), commit 4886a577 (2016-12-01), ``engine/teamstrategy/
   last pass), and with no such mate dribbles at the goal (``DRIBL_GOAL``); nearer, it shoots
   (``SHOOT_GOAL``).  Both goal decisions move the ball at their goal 0.1 m behind the line,
   0.2 m off centre (``goalChance[5]``).
-* **Field players off the ball** (``WALK``): sorted by x, the front ``n // 2`` field players (one
-  more with an odd count in ``playMode``) are attackers, the rest defenders
-  (``decideFixSpot``).  ``playMode`` is on when the ball is past x = -0.75 m after our kick-off
-  or past x = 1.5 m after theirs.  Each tries the cells of a 4 x 5 m grid, 0.25 m apart, round
+* **Field players off the ball** (``WALK``): all our robots on the field (the goalie and the
+  striker too) ranked by x; the front ``num_atk``, half the field players (one more with an odd
+  count in ``playMode``), are attackers, the rest defenders (``decideFixSpot``).
+  ``playMode`` is on when the ball is past x = -0.75 m after our kick-off or past x = 1.5 m
+  after theirs.  Each tries the cells of a 4 x 5 m grid, 0.25 m apart, round
   its fixed spot ((2, 0) attacking, (-2, 0) defending) and walks to the cell of the least
-  rating (``getATKValuation`` / ``getDEFValuation``, below).
+  rating (``getATKValuation`` / ``getDEFValuation``: :func:`_rate`).
 * **Goalie** (``KeepGoalOrder``): the shared goal keeping, unless it is the striker.
 
 Distances on HTWK's 9 x 6 m field are scaled by our L / 9 (along x), W / 6 (along y), the
