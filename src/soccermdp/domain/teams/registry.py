@@ -33,6 +33,7 @@ from soccermdp.domain.teams.priority import make_priority
 from soccermdp.domain.teams.robojackets import make_robojackets
 from soccermdp.domain.teams.roboteam import make_roboteam
 from soccermdp.domain.teams.runswift import make_runswift
+from soccermdp.domain.teams.spqr import make_spqr
 from soccermdp.domain.teams.stp import make_stp
 from soccermdp.domain.teams.tigers import make_tigers
 from soccermdp.domain.teams.villa import make_villa
@@ -368,6 +369,15 @@ _TEAMS: tuple[TeamSpec, ...] = (
         " shot as the second action) rated by Gliders2d's Voronoi field evaluator less a danger term,"
         " three formations by possession, blocking and unmarking (Cyrus2D base 2024)",
         make_cyrus,
+    ),
+    # the fifth held-out pool (docs/evaluation-plan.md, session 11)
+    TeamSpec(
+        "spqr",
+        "held-out pool 5: SPQR Team's roles by a utility auction (distance, heading and persistence"
+        " to each role's spot, in the priority striker, defender one, jolly, defender two, libero,"
+        " supporter); the striker shoots at the best free goal strip, passes to a team-mate's killer"
+        " spot or dribbles round opponents; the jolly waits on a pass graph in their half (spqr2024)",
+        make_spqr,
     ),
 )
 
