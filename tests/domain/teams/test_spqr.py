@@ -1,4 +1,4 @@
-"""The spqr team: a utility auction of roles, the striker's kick / pass / dribble, defenders, jolly, goalie."""
+"""The spqr team: a utility auction of roles, the striker's kick / pass / dribble, jolly, goalie."""
 
 from __future__ import annotations
 
@@ -101,7 +101,8 @@ def test_pass_utility_peaks_at_three_metres_and_drops_with_an_opponent_on_the_li
 def test_best_passage_is_the_killer_spot_past_the_best_mate() -> None:
     me = Point(-2.0, 0.0)
     spot, u = best_passage(me, me, _arr([(0.8, 0.0), (-2.5, 1.0)]), _arr([]))
-    assert math.isclose(spot.x, 1.2) and spot.y == 0.0  # 0.4 m past the mate towards their goal
+    assert math.isclose(spot.x, 1.2)
+    assert spot.y == 0.0
     assert u > 0.9
     _, u = best_passage(me, me, _arr([(-2.5, 1.0)]), _arr([]))  # behind me: no pass
     assert u == 0.0
@@ -152,9 +153,8 @@ def test_supporter_is_one_and_a_half_metres_behind_the_ball_clipped(ball: tuple[
 
 
 @settings(deadline=None)
-@given(xy, st.floats(-0.2, 1.0))
-def test_goalie_stands_on_its_line_inside_the_posts_or_waits_centrally(ball: tuple[float, float],
-                                                                        far: float) -> None:
+@given(xy)
+def test_goalie_stands_on_its_line_inside_the_posts_or_waits_centrally(ball: tuple[float, float]) -> None:
     q = goalie_target(Point(*ball), 0.75)
     if ball[0] > 0.75:
         assert q == Point(-4.25, 0.0)
@@ -183,7 +183,9 @@ pose = st.builds(Pose, coord, ycoord, st.floats(-math.pi, math.pi))
 
 @settings(deadline=None)
 @given(st.lists(pose, min_size=1, max_size=6), st.lists(xy, min_size=6, max_size=6))
-def test_utility_matrix_is_distance_and_heading_terms(poses: list[Pose], ts: list[tuple[float, float]]) -> None:
+def test_utility_matrix_is_distance_and_heading_terms(
+    poses: list[Pose], ts: list[tuple[float, float]]
+) -> None:
     targets = [Point(*t) for t in ts]
     got = utility_matrix(poses, targets)
     ref = _ref_matrix(poses, targets)
@@ -209,7 +211,9 @@ def _ref_auction(m: list[list[float]], me: int) -> int:
         st.integers(0, n - 1),
     )
 ))
-def test_auction_gives_each_role_in_priority_order_to_its_best_robot(case: tuple[list[list[float]], int]) -> None:
+def test_auction_gives_each_role_in_priority_order_to_its_best_robot(
+    case: tuple[list[list[float]], int],
+) -> None:
     m, me = case
     assert auction(np.array(m), me) == _ref_auction(m, me)
 
@@ -241,7 +245,8 @@ def test_three_a_side_the_nearest_strikes_the_other_is_defender_one() -> None:
     own = {1: Pose(-2.8, 0.0), 2: Pose(-0.3, 0.2, 0.3), 3: Pose(-1.8, -0.6)}
     anns = _roles("spl2009", own, Point(0.2, 0.0), OPPS)
     assert anns[1].role == "G"
-    assert _role(anns[2]) == "striker" and anns[2].role == "K"
+    assert _role(anns[2]) == "striker"
+    assert anns[2].role == "K"
     assert _role(anns[3]) == "defenderone"
     assert anns[3].positioning_target == Scale.of(PRESETS["spl2009"].field).to_ours(Point(-3.6, 0.55))
 
@@ -352,7 +357,9 @@ def test_graph_target_changes_at_most_every_ten_seconds() -> None:
 
 @settings(deadline=None)
 @given(xy, st.lists(xy, max_size=7))
-def test_dribble_point_is_one_step_from_the_ball(ball: tuple[float, float], opps: list[tuple[float, float]]) -> None:
+def test_dribble_point_is_one_step_from_the_ball(
+    ball: tuple[float, float], opps: list[tuple[float, float]]
+) -> None:
     b = Point(*ball)
     q = dribble_point(b, _arr(opps))
     assert math.isclose(q.distance_to(b), DEFAULT_SPQR.steplen, rel_tol=1e-9)
@@ -372,11 +379,14 @@ def test_dribble_goes_at_the_goal_area_and_round_an_opponent_on_the_line() -> No
 def test_goal_target_is_the_middle_of_the_widest_free_strip() -> None:
     ball = Point(2.0, 0.0)
     aim, interval = goal_target(F23, SPQR, ball, ball, _arr([]))
-    assert aim.x == 4.5 and abs(aim.y) < 1e-9 and 1.3 < interval <= 1.5
+    assert aim.x == 4.5
+    assert abs(aim.y) < 1e-9
+    assert 1.3 < interval <= 1.5
     aim, _ = goal_target(F23, SPQR, ball, ball, _arr([(4.3, 0.3)]))
     assert aim.y < 0.0  # the keeper stands left: the right strip is wider
     aim, interval = goal_target(F23, SPQR, ball, ball, _arr([(2.4, 0.0)]))
-    assert aim == Point(4.5, 0.0) and interval == -1.0  # all blocked
+    assert aim == Point(4.5, 0.0)
+    assert interval == -1.0
     aim, _ = goal_target(F23, SPQR, Point(3.8, 0.1), Point(4.0, 0.0), _arr([]))
     assert aim.x == 5.5  # close in front: aimed a metre behind the line
 
@@ -410,17 +420,20 @@ def test_the_striker_shoots_passes_or_dribbles() -> None:
     brain = make_spqr(2, preset, np.random.default_rng(0))
     _, a = brain.think(perception(Pose(1.3, 0.0), Point(1.5, 0.0), number=2))
     assert a.mode == "striker:kick"
-    assert a.chosen_kick is not None and a.chosen_kick.target.x > 4.0
+    assert a.chosen_kick is not None
+    assert a.chosen_kick.target.x > 4.0
     # in our half with a mate ahead: pass to its killer spot
     brain = make_spqr(2, preset, np.random.default_rng(0))
     _, a = brain.think(perception(Pose(-2.2, 0.0), Point(-2.0, 0.0), [(3, Pose(0.6, 1.0))], number=2))
     assert a.mode == "striker:pass"
-    assert a.positioning_target is not None and a.positioning_target.x > 0.6
+    assert a.positioning_target is not None
+    assert a.positioning_target.x > 0.6
     # alone in our half: dribble a step towards their goal area
     brain = make_spqr(2, preset, np.random.default_rng(0))
     _, a = brain.think(perception(Pose(-2.2, 0.0), Point(-2.0, 0.0), number=2))
     assert a.mode == "striker:dribble"
-    assert a.positioning_target is not None and math.isclose(a.positioning_target.x, -1.0, abs_tol=1e-9)
+    assert a.positioning_target is not None
+    assert math.isclose(a.positioning_target.x, -1.0, abs_tol=1e-9)
 
 
 # ----------------------------------------------------------------- defenders and goalie
@@ -432,7 +445,8 @@ def test_a_defender_kicks_the_ball_away_within_reach() -> None:
     striker = (2, Pose(-1.6, 0.3, math.pi - 0.01))  # nearer, and facing the ball
     brain = make_spqr(3, preset, np.random.default_rng(0))
     _, a = brain.think(perception(Pose(-2.1, 0.3, 0.3), ball, [striker], number=3))
-    assert a.role == "K" and a.mode == "defender:clear"
+    assert a.role == "K"
+    assert a.mode == "defender:clear"
     # facing within 60 degrees of +x: kicked straight ahead, a long walk kick (2.5 m on SPQR's field)
     assert a.chosen_kick is not None
     t = a.chosen_kick.target
@@ -441,20 +455,24 @@ def test_a_defender_kicks_the_ball_away_within_reach() -> None:
     # facing back: kicked straight up the field
     brain = make_spqr(3, preset, np.random.default_rng(0))
     _, a = brain.think(perception(Pose(-2.1, 0.3, 2.0), ball, [striker], number=3))
-    assert a.chosen_kick is not None and a.chosen_kick.target.y == ball.y
+    assert a.chosen_kick is not None
+    assert a.chosen_kick.target.y == ball.y
     # out of reach: it takes its spot
     brain = make_spqr(3, preset, np.random.default_rng(0))
     _, a = brain.think(perception(Pose(-2.3, 0.3, 0.3), ball, [striker], number=3))
-    assert a.role == "P" and a.mode == "defenderone"
+    assert a.role == "P"
+    assert a.mode == "defenderone"
 
 
 def test_goalie_clears_from_its_goal_rectangle_and_guards_otherwise() -> None:
     preset = PRESETS["spl2020"]
     g = make_spqr(1, preset, np.random.default_rng(0))
     _, a = g.think(perception(Pose(-4.2, 0.0), Point(-3.6, 0.3), number=1))
-    assert a.role == "G" and a.mode == "clear"
+    assert a.role == "G"
+    assert a.mode == "clear"
     _, a = g.think(perception(Pose(-4.2, 0.0), Point(-1.0, 1.5), number=1))
-    assert a.mode == "guard" and a.positioning_target == Point(-4.28, 0.55)
+    assert a.mode == "guard"
+    assert a.positioning_target == Point(-4.28, 0.55)
     _, a = g.think(perception(Pose(-4.2, 0.0), Point(2.0, 1.5), number=1))
     assert a.positioning_target == Point(-4.25, 0.0)
 
@@ -472,7 +490,8 @@ def test_no_crash_on_the_lines_alone_or_with_team_mates(scene: strat.LineScene) 
     cmd, ann = brain.think(perception(me, ball, mates, [(1, Pose(hx - 0.3, 0.0, math.pi))], number=n))
     assert finite_command(cmd)
     if ann.positioning_target is not None:
-        assert math.isfinite(ann.positioning_target.x) and math.isfinite(ann.positioning_target.y)
+        assert math.isfinite(ann.positioning_target.x)
+        assert math.isfinite(ann.positioning_target.y)
     cmd, _ = brain.think(perception(me, None, mates, number=n, time=0.1))  # the ball unseen
     assert finite_command(cmd)
 
@@ -484,7 +503,8 @@ def _penalise_me(p: Perception) -> Perception:
 def test_a_penalised_robot_stands() -> None:
     brain = make_spqr(2, PRESETS["spl2009"], np.random.default_rng(0))
     cmd, ann = brain.think(_penalise_me(perception(Pose(0.0, 0.0), Point(0.5, 0.0), number=2)))
-    assert ann.role == "X" and cmd.vx == cmd.vy == cmd.omega == 0.0
+    assert ann.role == "X"
+    assert cmd.vx == cmd.vy == cmd.omega == 0.0
 
 
 def test_a_seeded_match_is_deterministic() -> None:
