@@ -25,6 +25,7 @@ POOL = (
     "pressing", "compact", "bhuman", "helios", "utaustinvilla", "runswift", "naodevils", "robojackets",
     "hulks", "naoth", "tigers", "stp",
     "nubots", "roboteam", "fcportugal", "cyrus",
+    "spqr",
     "htwk",
 )
 PRESETS = ("spl2009", "spl2020", "spl2023")
@@ -110,6 +111,7 @@ def test_pool_teams_play_each_other() -> None:
         ("nubots", "fcportugal"),
         ("roboteam", "tigers"),
         ("cyrus", "helios"),
+        ("spqr", "chaser"),
         ("htwk", "chaser"),
     ):
         score, sink = play(home, away, "spl2009", seed=3, duration=10.0)

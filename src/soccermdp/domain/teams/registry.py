@@ -34,6 +34,7 @@ from soccermdp.domain.teams.priority import make_priority
 from soccermdp.domain.teams.robojackets import make_robojackets
 from soccermdp.domain.teams.roboteam import make_roboteam
 from soccermdp.domain.teams.runswift import make_runswift
+from soccermdp.domain.teams.spqr import make_spqr
 from soccermdp.domain.teams.stp import make_stp
 from soccermdp.domain.teams.tigers import make_tigers
 from soccermdp.domain.teams.villa import make_villa
@@ -385,6 +386,14 @@ _TEAMS: tuple[TeamSpec, ...] = (
         make_cyrus,
     ),
     # the fifth held-out pool (docs/evaluation-plan.md, session 11)
+    TeamSpec(
+        "spqr",
+        "held-out pool 5: SPQR Team's roles by a utility auction (distance, heading and persistence"
+        " to each role's spot, in the priority striker, defender one, jolly, defender two, libero,"
+        " supporter); the striker shoots at the best free goal strip, passes to a team-mate's killer"
+        " spot or dribbles round opponents; the jolly waits on a pass graph in their half (spqr2024)",
+        make_spqr,
+    ),
     TeamSpec(
         "htwk",
         "held-out pool 5: Nao-Team HTWK's 2016 team strategy: the nearest robot seeing the ball"
