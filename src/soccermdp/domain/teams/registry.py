@@ -37,6 +37,7 @@ from soccermdp.domain.teams.stp import make_stp
 from soccermdp.domain.teams.tigers import make_tigers
 from soccermdp.domain.teams.villa import make_villa
 from soccermdp.domain.teams.voronoi import make_voronoi
+from soccermdp.domain.teams.wrighteagle import make_wrighteagle
 from soccermdp.errors import InputError
 
 
@@ -368,6 +369,14 @@ _TEAMS: tuple[TeamSpec, ...] = (
         " shot as the second action) rated by Gliders2d's Voronoi field evaluator less a danger term,"
         " three formations by possession, blocking and unmarking (Cyrus2D base 2024)",
         make_cyrus,
+    ),
+    # the fifth held-out pool (docs/evaluation-plan.md, session 11)
+    TeamSpec(
+        "wrighteagle",
+        "held-out pool 5: WrightEagle's interception model (everyone's first reach of the ball's"
+        " predicted path) picks who goes; with the ball shoot, pass, clear, dribble or hold by its"
+        " position-evaluation net; 4-3-3 formations by situation, block and mark (WrightEagle base 2010)",
+        make_wrighteagle,
     ),
 )
 
