@@ -47,6 +47,7 @@ from soccermdp.domain.sim.types import (
 from soccermdp.domain.skills.goalie import GOALIE_WALK, clear_direction
 from soccermdp.domain.skills.goto import go_to
 from soccermdp.domain.skills.kick import approach_and_kick, kick_pose, kick_standoff
+from soccermdp.domain.teams.aim import Commitment
 from soccermdp.domain.teams.base import TeamBrain, is_goalie
 from soccermdp.domain.teams.cyrus import offside_line
 from soccermdp.domain.teams.formation_table import FloatArray
@@ -179,6 +180,10 @@ class WrightEagleParams:
     reach: float = 0.4
     #: ours: the ball's path is sampled every 0.1 s (the decision period)
     dt: float = 0.1
+    #: ours: the holder keeps its choice while the ball moved less than this (m) and it is this
+    #: near it (helios' values, :class:`~soccermdp.domain.teams.aim.Commitment`)
+    commit_ball: float = 0.3
+    commit_near: float = 0.6
 
 
 DEFAULT_WE = WrightEagleParams()
@@ -470,6 +475,18 @@ def open_passes(
 
 
 @dataclass(frozen=True, slots=True)
+class Choice:
+    """The ball holder's behaviour: a kick ``distance`` m (0: hold, no kick) towards
+    ``direction``, its evaluation ``q`` and the receiver for a pass."""
+
+    mode: str
+    direction: float
+    distance: float
+    q: float
+    target: Point | None = None
+
+
+@dataclass(frozen=True, slots=True)
 class Seen:
     """One robot's view of everyone: our robots (me first) and the opponents on the field."""
 
@@ -502,8 +519,13 @@ class WrightEagleBrain(TeamBrain):
         self.control = kick_standoff(body)
         self.deceleration = BallSpec().deceleration
         self.min_kick = min(preset.decision.kicks)
-        #: BehaviorPass keeps its last target when no pass is open (``IsLastActiveBehaviorInActOf``)
+        #: BehaviorPass keeps its last target when no pass is open and the last behaviour was a
+        #: pass (``IsLastActiveBehaviorInActOf(BT_Pass)``)
         self.last_pass: Point | None = None
+        self.last_mode: str | None = None
+        #: ours: the holder keeps the kick it lines up (our robots walk round the ball for
+        #: several decisions; rcss kicks in one cycle), unless a shot opens
+        self.commitment: Commitment[Choice] = Commitment(p.commit_ball, p.commit_near)
 
     # ------------------------------------------------------------------ world
 
@@ -602,12 +624,21 @@ class WrightEagleBrain(TeamBrain):
         w = self.seen(perception)
         pos = self.possession(perception, b, w)
         goalie = self.goalie or is_goalie(perception.me)
+        cmd, ann = self.decide(perception, b, w, pos, goalie)
+        self.last_mode = ann.mode
+        return cmd, ann
+
+    def decide(
+        self, perception: Perception, b: Point, w: Seen, pos: Possession, goalie: bool
+    ) -> tuple[RobotCommand, Annotation]:
         # BehaviorAttackPlanner: with the ball, its kicks
         if pos.kickable:
-            act = self.ball_action(perception, b, w, pos, goalie)
-            if act is not None:
-                return act
-        elif self.intercepts(perception, b, w, pos, goalie):
+            c = self.ball_action(perception, b, w, pos, goalie)
+            c = self.commitment.keep(perception.me.pose.point, b, c, c.mode == "shoot")
+            if c.mode == "pass":
+                self.last_pass = c.target
+            return self.execute(perception, b, c, "G" if goalie else "K")
+        if self.intercepts(perception, b, w, pos, goalie):
             return self.intercept(perception, pos, goalie)
         if goalie:
             return self.goalie_position(perception, b, pos)
@@ -692,17 +723,16 @@ class WrightEagleBrain(TeamBrain):
 
     def ball_action(
         self, perception: Perception, ball: Point, w: Seen, pos: Possession, goalie: bool
-    ) -> tuple[RobotCommand, Annotation] | None:
+    ) -> Choice:
         """Shoot (2 + eps) > clear / hold (1 + eps) > the best pass or dribble by the net."""
         p, f, s = self.params, self.field, self.s
         me = perception.me.pose
-        role = "G" if goalie else "K"
         # BehaviorShootPlanner
         if me.x > f.half_length - p.shoot_max_distance * s:
             others = np.concatenate([w.ours[1:, :2], w.theirs[:, :2]], axis=0)
             direction, interval = shoot_angle(f, me.point, others, p)
             if interval >= p.shoot_rand_times * p.shoot_rand_angle:
-                return self.kick(perception, ball, math.radians(direction), self.max_kick, role, "shoot", 2.0)
+                return Choice("shoot", math.radians(direction), self.max_kick, 2.0)
         # BehaviorPassPlanner
         opps = w.theirs[:, :2]
         receivers = [k for k in range(1, w.ours.shape[0]) if not w.our_goalie[k]]
@@ -711,33 +741,28 @@ class WrightEagleBrain(TeamBrain):
         if pos.fastest_opp:
             k = int(np.nonzero(w.opp_numbers == pos.fastest_opp)[0][0])
             opp_close = math.hypot(w.theirs[k, 0] - ball.x, w.theirs[k, 1] - ball.y) <= p.reach
-        passes: list[tuple[float, Point]] = []
+        best_pass: tuple[float, Point] | None = None
         if mates.shape[0]:
             ok = open_passes(ball, mates, opps, s, p)
             if ok.any():
                 ev = evaluate_positions(f, mates[ok], True)
                 k = int(np.argmax(ev))
-                passes.append((float(ev[k]), Point(float(mates[ok][k, 0]), float(mates[ok][k, 1]))))
-        if passes:
-            value, target = passes[0]
-            self.last_pass = target
+                best_pass = (float(ev[k]), Point(float(mates[ok][k, 0]), float(mates[ok][k, 1])))
+        if best_pass is not None:
             if opp_close:  # in their control: clear it, full power at the receiver
-                return self.kick_at(perception, ball, target, self.max_kick, role, "clear", 1.0)
-            best_pass: tuple[float, Point] | None = (value, target)
+                return self.towards("clear", ball, best_pass[1], self.max_kick, 1.0)
         else:
-            best_pass = None
-            if self.last_pass is not None:  # keep the last pass
-                lp = self.last_pass
-                best_pass = (evaluate(f, lp, True), lp)
+            if self.last_mode == "pass" and self.last_pass is not None:  # the pass is kept
+                best_pass = (evaluate(f, self.last_pass, True), self.last_pass)
             if opp_close:
                 aim = self.clear_scan(perception, ball, w)
                 if aim is not None:
-                    return self.kick(perception, ball, aim, self.max_kick, role, "clear", 1.0)
+                    return Choice("clear", aim, self.max_kick, 1.0)
         if goalie:
             if best_pass is not None:
-                return self.pass_to(perception, ball, best_pass[1], role, best_pass[0])
+                return self.pass_choice(ball, best_pass[1], best_pass[0])
             # ours: the goalie without a pass clears with the shared skill's direction
-            return self.kick(perception, ball, clear_direction(f, ball), self.max_kick, role, "clear", 1.0)
+            return Choice("clear", clear_direction(f, ball), self.max_kick, 1.0)
         # BehaviorHoldPlanner: the sure opponent within 2 cycles
         hold = 0.0 < pos.opp_time <= p.hold_cycles * self.cycle
         dribble = dribble_choice(f, me.point, ball, opps, s, p)
@@ -748,17 +773,36 @@ class WrightEagleBrain(TeamBrain):
             options.append((dribble[2], 1, dribble[0]))
         if hold:
             options.append((1.0, 2, "hold"))
-        if not options:
-            return self.hold(perception, ball, role)
+        if not options:  # ours: nothing planned, keep the ball turned to their goal
+            return Choice("hold", math.atan2(-ball.y, f.half_length - ball.x), 0.0, 0.0)
+        # the best evaluation; on equal ones the first planned (the list's stable sort)
         value, _, kind = max(options, key=lambda o: (o[0], -o[1]))
         if kind == "pass" and best_pass is not None:
-            return self.pass_to(perception, ball, best_pass[1], role, value)
+            return self.pass_choice(ball, best_pass[1], value)
         if kind == "hold":
-            return self.hold(perception, ball, role)
+            return Choice("hold", math.atan2(-ball.y, f.half_length - ball.x), 0.0, 1.0)
         assert dribble is not None
-        self.last_pass = None
         distance = self.min_kick if kind == "dribble" else min(self.max_kick, roll(p.player_speed_max, p) * s)
-        return self.kick(perception, ball, dribble[1], max(self.min_kick, distance), role, kind, value)
+        return Choice(kind, dribble[1], max(self.min_kick, distance), value)
+
+    def towards(self, mode: str, ball: Point, target: Point, distance: float, q: float) -> Choice:
+        return Choice(mode, math.atan2(target.y - ball.y, target.x - ball.x), distance, q, target)
+
+    def pass_choice(self, ball: Point, target: Point, value: float) -> Choice:
+        """``GetBallSpeed(5, d)`` clipped to [2, 3] m/cycle: its rcss roll, scaled."""
+        d = target.distance_to(ball) / self.s
+        distance = min(self.max_kick, max(self.min_kick, pass_roll(d, self.params) * self.s))
+        return self.towards("pass", ball, target, distance, value)
+
+    def execute(
+        self, perception: Perception, ball: Point, c: Choice, role: str
+    ) -> tuple[RobotCommand, Annotation]:
+        if c.distance <= 0.0:  # BDT_Hold_Turn: keep the ball and turn to their goal (no kick)
+            cmd = go_to(perception, self.body, kick_pose(self.body, ball, c.direction))
+            return cmd, Annotation(role, positioning_target=ball, mode=c.mode)
+        cmd = approach_and_kick(perception, self.body, ball, c.direction, c.distance)
+        chosen = KickCandidate(ideal_target(ball, c.direction, c.distance), c.q)
+        return cmd, Annotation(role, chosen_kick=chosen, mode=c.mode)
 
     def clear_scan(self, perception: Perception, ball: Point, w: Seen) -> float | None:
         """The clear of ``BehaviorPassPlanner`` with no open pass: -45 .. 45 degrees off the body
@@ -791,49 +835,6 @@ class WrightEagleBrain(TeamBrain):
                     continue
             return heading
         return None
-
-    def hold(self, perception: Perception, ball: Point, role: str) -> tuple[RobotCommand, Annotation]:
-        """``BDT_Hold_Turn``: keep the ball and turn to their goal (no kick)."""
-        f = self.field
-        direction = math.atan2(-ball.y, f.half_length - ball.x)
-        pose = kick_pose(self.body, ball, direction)
-        cmd = go_to(perception, self.body, pose)
-        return cmd, Annotation(role, positioning_target=ball, mode="hold")
-
-    def pass_to(
-        self, perception: Perception, ball: Point, target: Point, role: str, value: float
-    ) -> tuple[RobotCommand, Annotation]:
-        d = target.distance_to(ball) / self.s
-        distance = min(self.max_kick, max(self.min_kick, pass_roll(d, self.params) * self.s))
-        return self.kick_at(perception, ball, target, distance, role, "pass", value)
-
-    def kick_at(
-        self,
-        perception: Perception,
-        ball: Point,
-        target: Point,
-        distance: float,
-        role: str,
-        mode: str,
-        q: float,
-    ) -> tuple[RobotCommand, Annotation]:
-        return self.kick(
-            perception, ball, math.atan2(target.y - ball.y, target.x - ball.x), distance, role, mode, q
-        )
-
-    def kick(
-        self,
-        perception: Perception,
-        ball: Point,
-        direction: float,
-        distance: float,
-        role: str,
-        mode: str,
-        q: float,
-    ) -> tuple[RobotCommand, Annotation]:
-        cmd = approach_and_kick(perception, self.body, ball, direction, distance)
-        chosen = KickCandidate(ideal_target(ball, direction, distance), q)
-        return cmd, Annotation(role, chosen_kick=chosen, mode=mode)
 
     # ------------------------------------------------------------------ without the ball
 
