@@ -331,7 +331,8 @@ def test_with_3_5_7_robots_the_fastest_goes_the_others_take_their_formation() ->
         assert anns[1].mode == "goalie-position"
         for n in field:
             if n in (fastest, nearest):
-                assert anns[n].role == "K" and anns[n].mode == "intercept", (name, n)
+                assert anns[n].role == "K", (name, n)
+                assert anns[n].mode == "intercept", (name, n)
             else:
                 assert anns[n].mode == "position", (name, n, anns[n].mode)
                 t = anns[n].positioning_target
