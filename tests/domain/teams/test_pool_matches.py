@@ -27,6 +27,7 @@ POOL = (
     "nubots", "roboteam", "fcportugal", "cyrus",
     "spqr",
     "htwk",
+    "wrighteagle",
 )
 PRESETS = ("spl2009", "spl2020", "spl2023")
 
@@ -113,6 +114,7 @@ def test_pool_teams_play_each_other() -> None:
         ("cyrus", "helios"),
         ("spqr", "chaser"),
         ("htwk", "chaser"),
+        ("wrighteagle", "chaser"),
     ):
         score, sink = play(home, away, "spl2009", seed=3, duration=10.0)
         assert all(finite_command(d.command) for _, d in sink.seen)

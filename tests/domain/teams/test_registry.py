@@ -22,7 +22,7 @@ POOL3 = ["hulks", "naoth", "tigers", "stp"]
 #: The fourth held-out pool (docs/evaluation-plan.md, session 10).
 POOL4 = ["nubots", "roboteam", "fcportugal", "cyrus"]
 #: The fifth held-out pool (docs/evaluation-plan.md, session 11).
-POOL5 = ["spqr", "htwk"]
+POOL5 = ["spqr", "htwk", "wrighteagle"]
 OWN = [(1, Pose(-2.7, 0.0, 0.0)), (2, Pose(-0.4, 0.3, 0.2)), (3, Pose(-1.2, -1.0, 0.5))]
 OPP = [(1, Pose(2.7, 0.0, 3.1)), (2, Pose(0.9, -0.2, 3.0)), (3, Pose(1.5, 1.1, -3.0))]
 

@@ -39,6 +39,7 @@ from soccermdp.domain.teams.stp import make_stp
 from soccermdp.domain.teams.tigers import make_tigers
 from soccermdp.domain.teams.villa import make_villa
 from soccermdp.domain.teams.voronoi import make_voronoi
+from soccermdp.domain.teams.wrighteagle import make_wrighteagle
 from soccermdp.errors import InputError
 
 
@@ -400,6 +401,13 @@ _TEAMS: tuple[TeamSpec, ...] = (
         " strikes (passes to the mate 2.5 m ahead, dribbles, near the goal shoots), the others rate"
         " a grid of cells round an attacking or defending spot and walk to the best (HTWKStrategy)",
         make_htwk,
+    ),
+    TeamSpec(
+        "wrighteagle",
+        "held-out pool 5: WrightEagle's interception model (everyone's first reach of the ball's"
+        " predicted path) picks who goes; with the ball shoot, pass, clear, dribble or hold by its"
+        " position-evaluation net; 4-3-3 formations by situation, block and mark (WrightEagle base 2010)",
+        make_wrighteagle,
     ),
 )
 
