@@ -30,6 +30,7 @@ from soccermdp.domain.teams.naoth import make_naoth
 from soccermdp.domain.teams.nubots import make_nubots
 from soccermdp.domain.teams.pressing import make_pressing
 from soccermdp.domain.teams.priority import make_priority
+from soccermdp.domain.teams.rhoban import make_rhoban
 from soccermdp.domain.teams.robojackets import make_robojackets
 from soccermdp.domain.teams.roboteam import make_roboteam
 from soccermdp.domain.teams.runswift import make_runswift
@@ -368,6 +369,16 @@ _TEAMS: tuple[TeamSpec, ...] = (
         " shot as the second action) rated by Gliders2d's Voronoi field evaluator less a danger term,"
         " three formations by possession, blocking and unmarking (Cyrus2D base 2024)",
         make_cyrus,
+    ),
+    # the fifth held-out pool (docs/evaluation-plan.md, session 11)
+    TeamSpec(
+        "rhoban",
+        "held-out pool 5: Rhoban's KidSize strategy (kid_size_public 2019): kicks chosen from a kick"
+        " value iteration over 0.2 m cells (kick noise, 5 s a kick, walking, -200 out) rescored online"
+        " for blocking opponents and the nearest team-mate; a captain gives the ball to the least"
+        " time to reach it and places the others on two attack and two defence targets; a goalie"
+        " that aligns and clears",
+        make_rhoban,
     ),
 )
 
