@@ -25,6 +25,7 @@ POOL = (
     "pressing", "compact", "bhuman", "helios", "utaustinvilla", "runswift", "naodevils", "robojackets",
     "hulks", "naoth", "tigers", "stp",
     "nubots", "roboteam", "fcportugal", "cyrus",
+    "rhoban",
 )
 PRESETS = ("spl2009", "spl2020", "spl2023")
 
@@ -109,6 +110,7 @@ def test_pool_teams_play_each_other() -> None:
         ("nubots", "fcportugal"),
         ("roboteam", "tigers"),
         ("cyrus", "helios"),
+        ("rhoban", "chaser"),
     ):
         score, sink = play(home, away, "spl2009", seed=3, duration=10.0)
         assert all(finite_command(d.command) for _, d in sink.seen)
