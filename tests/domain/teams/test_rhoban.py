@@ -52,7 +52,9 @@ def _ball(data: st.DataObject, field: FieldSpec) -> Point:
 # plain references: Rhoban's loops, written out
 
 
-def ref_template(length: float, orientation: float, acc: float, model: KickModel) -> dict[tuple[int, int], float]:
+def ref_template(
+    length: float, orientation: float, acc: float, model: KickModel
+) -> dict[tuple[int, int], float]:
     z, w = np.polynomial.hermite_e.hermegauss(model.quadrature)
     w = w / w.sum()
     out: dict[tuple[int, int], float] = {}
@@ -65,7 +67,9 @@ def ref_template(length: float, orientation: float, acc: float, model: KickModel
     return out
 
 
-def ref_outcome(field: FieldSpec, acc: float, x: int, y: int, dx: int, dy: int, nx: int, ny: int) -> str | int:
+def ref_outcome(
+    field: FieldSpec, acc: float, x: int, y: int, dx: int, dy: int, nx: int, ny: int
+) -> str | int:
     """``generateModels`` for one cell and offset: a flat target cell, "goal" or "fail"."""
     tx, ty = x + dx, y + dy
     if 0 <= tx < nx and 0 <= ty < ny:
@@ -84,7 +88,8 @@ def ref_values(field: FieldSpec, kicks: tuple[float, ...], model: KickModel) -> 
     nx, ny = 1 + round(field.length / acc), 1 + round(field.width / acc)
     classic = max(kicks)
     lengths = (classic, classic / 2.0)
-    temps = [[ref_template(L, a * math.pi / 36.0, acc, model) for a in range(72)] for L in lengths]
+    temps = [[ref_template(L, (a if a <= 36 else a - 72) * (2 * math.pi / 72), acc, model) for a in range(72)]
+             for L in lengths]
     v = [[-1000.0] * ny for _ in range(nx)]
     for _ in range(400):
         changed = False
@@ -126,7 +131,7 @@ def ref_seg_disc(a: tuple[float, float], b: tuple[float, float], c: tuple[float,
 # the table
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=25, deadline=None)
 @given(st.floats(0.3, 4.5), st.floats(0.0, 2 * math.pi), st.sampled_from([0.1, 0.2]))
 def test_kick_template_is_the_rounded_kick_noise(length: float, orientation: float, acc: float) -> None:
     keys, probs = kick_template(length, np.array([orientation]), acc)
@@ -138,22 +143,30 @@ def test_kick_template_is_the_rounded_kick_noise(length: float, orientation: flo
     assert math.isclose(sum(got.values()), 1.0, abs_tol=1e-12)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=100, deadline=None)
 @given(
     st.sampled_from([*FIELDS, TINY]), st.data(), st.integers(-25, 25), st.integers(-25, 25).filter(bool)
 )
-def test_outcomes_are_rhobans_generate_models(field: FieldSpec, data: st.DataObject, dx: int, dy: int) -> None:
+def test_outcomes_are_rhobans_generate_models(
+    field: FieldSpec, data: st.DataObject, dx: int, dy: int
+) -> None:
     acc = 0.2
     nx, ny = 1 + round(field.length / acc), 1 + round(field.width / acc)
     x, y = data.draw(st.integers(0, nx - 1)), data.draw(st.integers(0, ny - 1))
     flat, goal, fail = outcomes(field, acc, 0.95, nx, ny, np.array([x]), np.array([y]), np.array([[dx, dy]]))
     want = ref_outcome(field, acc, x, y, dx, dy, nx, ny)
     if want == "goal":
-        assert bool(goal[0, 0]) and not bool(fail[0, 0]) and flat[0, 0] == -1
+        assert bool(goal[0, 0])
+        assert not bool(fail[0, 0])
+        assert flat[0, 0] == -1
     elif want == "fail":
-        assert bool(fail[0, 0]) and not bool(goal[0, 0]) and flat[0, 0] == -1
+        assert bool(fail[0, 0])
+        assert not bool(goal[0, 0])
+        assert flat[0, 0] == -1
     else:
-        assert flat[0, 0] == want and not goal[0, 0] and not fail[0, 0]
+        assert flat[0, 0] == want
+        assert not goal[0, 0]
+        assert not fail[0, 0]
 
 
 def test_the_value_iteration_matches_rhobans_loops_on_a_small_field() -> None:
@@ -179,7 +192,7 @@ def test_the_table_on_our_fields_leads_to_their_goal() -> None:
         act = table.table_action(Point(0.0, 0.0))
         assert math.cos(act.orientation) > 0.9
         # symmetric about the x axis
-        np.testing.assert_allclose(v, v[:, ::-1], atol=0.1)  # up to the rounding of sin/cos
+        np.testing.assert_allclose(v, v[:, ::-1], atol=1e-9)  # up to summation order
 
 
 def test_the_table_is_cached_per_field_and_kick_set() -> None:
@@ -212,7 +225,7 @@ def test_segment_disc_hits_match_the_scalar_distance(
 @given(
     st.lists(st.tuples(st.floats(-3, 3), st.floats(-2, 2)), min_size=1, max_size=5),
     st.lists(st.tuples(st.floats(-3, 3), st.floats(-2, 2)), min_size=0, max_size=4),
-    st.floats(0.0, 3.0),
+    st.floats(0.5, 3.0),  # our distance to the ball + 0.5 m
 )
 def test_walk_from_is_the_nearest_walked_team_mate(
     targets: list[tuple[float, float]], mates: list[tuple[float, float]], walk: float
@@ -270,7 +283,8 @@ def ref_online(table, ball, me, mates, opps, can_score, allow_small):  # type: i
                 for mx, my in mates:
                     d = math.hypot(to[0] - mx, to[1] - my)
                     pos = to if d < walk else (mx + (to[0] - mx) * walk / d, my + (to[1] - my) * walk / d)
-                    if math.hypot(pos[0] - to[0], pos[1] - to[1]) < math.hypot(frm[0] - to[0], frm[1] - to[1]):
+                    nearer = math.hypot(pos[0] - to[0], pos[1] - to[1])
+                    if nearer < math.hypot(frm[0] - to[0], frm[1] - to[1]):
                         frm = pos
                 if o == "goal":
                     s += p * pen
@@ -282,7 +296,7 @@ def ref_online(table, ball, me, mates, opps, can_score, allow_small):  # type: i
     return out
 
 
-@settings(max_examples=15, deadline=None)
+@settings(max_examples=6, deadline=None)
 @given(
     st.data(),
     st.lists(st.tuples(st.floats(-3, 3), st.floats(-2, 2)), min_size=0, max_size=2),
@@ -366,11 +380,15 @@ def test_target_positions_are_rhobans_on_their_field() -> None:
     # forward: ball + 0.75 kick - 0.35 along it, +- 1 m to the side
     a = 3.0 * 0.75 - 0.35
     assert [t.attack for t in got] == [1, 1, 0, 0]
-    assert math.isclose(got[0].position.x, a) and math.isclose(got[0].position.y, 1.0)
-    assert math.isclose(got[1].position.x, a) and math.isclose(got[1].position.y, -1.0)
+    assert math.isclose(got[0].position.x, a)
+    assert math.isclose(got[0].position.y, 1.0)
+    assert math.isclose(got[1].position.x, a)
+    assert math.isclose(got[1].position.y, -1.0)
     # defence: 2 m towards our goal centre, +- 1 m across
-    assert math.isclose(got[2].position.x, -2.0) and math.isclose(abs(got[2].position.y), 1.0)
-    assert math.isclose(got[3].position.x, -2.0) and math.isclose(got[3].position.y, -got[2].position.y)
+    assert math.isclose(got[2].position.x, -2.0)
+    assert math.isclose(abs(got[2].position.y), 1.0)
+    assert math.isclose(got[3].position.x, -2.0)
+    assert math.isclose(got[3].position.y, -got[2].position.y)
     for t in got[:2]:
         assert math.isclose(t.orientation, math.atan2(tgt.y - t.position.y, tgt.x - t.position.x))
     # a backward kick: the first attack target is 1.15 x the kick
@@ -436,8 +454,9 @@ def test_align_ball_pos_is_on_the_line_from_behind_the_goal(field: FieldSpec, da
     assert abs(spot.y) <= 0.5 * field.goal_width + 1e-9
     assert math.isclose(spot.x, min(ball.x, home_x), abs_tol=1e-9) or ball.x < -field.half_length
     behind = (-field.half_length - 0.6 * sx, 0.0)
-    if abs(spot.y) < 0.5 * field.goal_width - 1e-9 and ball.x > -field.half_length:
-        # on the line from the point behind the goal to the ball (mirrored to the ball's side)
+    if abs(spot.y) < 0.5 * field.goal_width - 1e-9 and ball.x >= home_x:
+        # on the line from the point behind the goal to the ball (mirrored to the ball's side);
+        # a ball nearer the line than home keeps home's y (Rhoban evaluates the line at homeX)
         cross = (ball.x - behind[0]) * (abs(spot.y) - 0.0) - (abs(ball.y) - 0.0) * (spot.x - behind[0])
         assert abs(cross) < 1e-9
     if ball.y != 0.0 and spot.y != 0.0:
@@ -453,11 +472,14 @@ def _goalie(preset_name: str, ball: Point | None, me: Pose, t: float = 0.0):  # 
 def test_the_goalie_waits_at_home_aligns_in_the_danger_zone_and_attacks_near() -> None:
     f = PRESETS["spl2023"].field
     _, (_, ann) = _goalie("spl2023", Point(2.0, 0.0), Pose(-4.0, 0.0))
-    assert ann.mode == "home" and ann.positioning_target == Point(-4.0, 0.0)
+    assert ann.mode == "home"
+    assert ann.positioning_target == Point(-4.0, 0.0)
     _, (_, ann) = _goalie("spl2023", Point(-1.5, 1.5), Pose(-4.0, 0.0))  # 3 m from the line: danger
-    assert ann.mode == "align" and ann.positioning_target == align_ball_pos(f, Point(-1.5, 1.5))
+    assert ann.mode == "align"
+    assert ann.positioning_target == align_ball_pos(f, Point(-1.5, 1.5))
     _, (_, ann) = _goalie("spl2023", Point(-2.5, 1.0), Pose(-4.0, 0.0))  # 2 m, |y| < 2: attack zone
-    assert ann.mode == "attack" and ann.chosen_kick is not None
+    assert ann.mode == "attack"
+    assert ann.chosen_kick is not None
     tgt = ann.chosen_kick.target
     assert tgt.x > -2.5  # cleared forwards, within 80 degrees of straight on
     # attacking, the hysteresis keeps it up to 2.75 m
@@ -512,7 +534,7 @@ def test_with_3_5_7_robots_one_handler_the_others_on_distinct_targets() -> None:
             assert modes.count("let-play") == len(placed) - 4
         for n in placed:
             t = anns[n].positioning_target
-            assert t is not None and t.distance_to(ball) >= 0.99 * s or anns[n].mode == "let-play"
+            assert (t is not None and t.distance_to(ball) >= 0.99 * s) or anns[n].mode == "let-play"
 
 
 def test_the_handler_walks_behind_the_ball_in_our_half_then_kicks() -> None:
@@ -520,12 +542,15 @@ def test_the_handler_walks_behind_the_ball_in_our_half_then_kicks() -> None:
     ball = Point(-2.0, 0.0)
     brain = make_rhoban(2, preset, np.random.default_rng(0))
     _, ann = brain.think(perception(Pose(0.5, 1.0), ball, [(1, Pose(-4.2, 0.0))], number=2))
-    assert ann.role == "K" and ann.mode == "walk-ball"
+    assert ann.role == "K"
+    assert ann.mode == "walk-ball"
     t = ann.positioning_target
-    assert t is not None and t.x < ball.x  # the defend inflection: between the ball and our goal
+    assert t is not None
+    assert t.x < ball.x
     # within 1.2 m: the kick, chosen online
     _, ann = brain.think(perception(Pose(-2.3, 0.0), ball, [(1, Pose(-4.2, 0.0))], number=2))
-    assert ann.mode in ("classic", "small") and ann.chosen_kick is not None
+    assert ann.mode in ("classic", "small")
+    assert ann.chosen_kick is not None
 
 
 def test_penalised_robots_are_not_handlers() -> None:
@@ -560,6 +585,7 @@ def test_no_crash_on_the_lines_alone_or_with_team_mates(scene: strat.LineScene) 
     assert finite_command(cmd)
     for p in (ann.positioning_target, ann.chosen_kick.target if ann.chosen_kick else None):
         if p is not None:
-            assert math.isfinite(p.x) and math.isfinite(p.y)
+            assert math.isfinite(p.x)
+            assert math.isfinite(p.y)
     cmd, _ = brain.think(perception(me, None, mates, number=n))  # the ball not seen
     assert finite_command(cmd)

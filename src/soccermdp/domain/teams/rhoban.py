@@ -170,6 +170,14 @@ def kick_lengths(kicks: tuple[float, ...]) -> tuple[float, float]:
     return classic, classic / 2.0
 
 
+def directions(n: int) -> FloatArray:
+    """The ``n`` kick directions, index a at a x 360 / n degrees, as angles in (-pi, pi]: the
+    lower half is the upper one negated exactly, so the table is bit-symmetric about y = 0."""
+    a = np.arange(n, dtype=np.float64)
+    out: FloatArray = np.where(a <= n // 2, a, a - n) * (2.0 * math.pi / n)
+    return out
+
+
 def kick_template(
     length: float, orientations: FloatArray, accuracy: float, model: KickModel = DEFAULT_KICK_MODEL
 ) -> tuple[IntArray, sparse.csr_matrix]:
@@ -256,9 +264,11 @@ def outcomes(
     # beyond their goal line (kickX > field_length): a goal if the kick crosses it in the mouth
     iu, ic = np.nonzero(~inside & (tx * accuracy > field.length + 1e-9))
     if len(iu):
-        fx, fy = ix[ic] * accuracy, iy[ic] * accuracy
+        fx = ix[ic] * accuracy
+        # Rhoban's fieldY - width / 2, written so that mirrored cells give exactly opposite values
+        fy = 0.5 * (2 * iy[ic] - (ny - 1)) * accuracy + 0.5 * ((ny - 1) * accuracy - field.width)
         slope = offsets[iu, 1] / offsets[iu, 0]
-        y_cross = fy + (field.length - fx) * slope - 0.5 * field.width
+        y_cross = fy + (field.length - fx) * slope
         goal[iu, ic] = np.abs(y_cross) < 0.5 * goal_fraction * field.goal_width
     fail = ~inside & ~goal
     return flat, goal, fail
@@ -273,7 +283,7 @@ def solve_table(
     nx = 1 + math.floor(field.length / acc + 1e-9)
     ny = 1 + math.floor(field.width / acc + 1e-9)
     n_dir = round(360.0 / params.angle_accuracy)
-    orientations: FloatArray = np.arange(n_dir, dtype=np.float64) * (2.0 * math.pi / n_dir)
+    orientations = directions(n_dir)
     lengths = kick_lengths(kicks)
     cells = np.arange(nx * ny)
     ix, iy = cells // ny, cells % ny
