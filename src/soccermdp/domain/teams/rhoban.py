@@ -427,7 +427,8 @@ def online_scores(
 
 def best_online(scores: FloatArray, params: RhobanParams = DEFAULT_RHOBAN) -> tuple[int, int, float]:
     """(kick, direction, score) of the best score (ties: classic first, then the lower
-    direction: std::map's order); Rhoban's ``bestScore`` starts at -1000."""
+    direction index: std::map's order).  Rhoban's ``bestScore`` starts at -1000, which no
+    action falls below (the worst is -200 for leaving the field, less a 60 penalty)."""
     flat = int(np.argmax(scores))
     k, a = divmod(flat, scores.shape[1])
     return k, a, float(scores[k, a])
