@@ -359,7 +359,8 @@ _TEAMS: tuple[TeamSpec, ...] = (
     # the fourth held-out pool (docs/evaluation-plan.md, session 10)
     TeamSpec(
         "nubots",
-        "held-out pool 4: NUbots' Director soccer (KidSize): the nearest robot walk-kicks the ball at"
+        "development pool (held out in session 10):"
+        " NUbots' Director soccer (KidSize): the nearest robot walk-kicks the ball at"
         " their goal (kicks it in the last sixth; a tackle turned 45 degrees when an opponent has had"
         " it 2 s), the one furthest back"
         " defends before our penalty area, the others support level with the ball; a goalie in its box"
@@ -368,21 +369,24 @@ _TEAMS: tuple[TeamSpec, ...] = (
     ),
     TeamSpec(
         "roboteam",
-        "held-out pool 4: RoboTeam Twente's SSL STP (plays chosen by score: attack, attacking pass,"
+        "development pool (held out in session 10):"
+        " RoboTeam Twente's SSL STP (plays chosen by score: attack, attacking pass,"
         " defend shot, defend pass; roles dealt by flag and distance costs with the Hungarian method,"
         " positions scored on field grids; roboteam_ai)",
         make_roboteam,
     ),
     TeamSpec(
         "fcportugal",
-        "held-out pool 4: FC Portugal's 3D base agent (FCPCodebase): the robot nearest the slow ball"
+        "development pool (held out in session 10):"
+        " FC Portugal's 3D base agent (FCPCodebase): the robot nearest the slow ball"
         " kicks at the goal centre or, an opponent nearer, blocks goal side; the others hold a"
         " formation stretched with the ball and advanced in possession",
         make_fcportugal,
     ),
     TeamSpec(
         "cyrus",
-        "held-out pool 4: Cyrus2D's action chain (helios-base's passes, dribbles and self passes, a"
+        "development pool (held out in session 10):"
+        " Cyrus2D's action chain (helios-base's passes, dribbles and self passes, a"
         " shot as the second action) rated by Gliders2d's Voronoi field evaluator less a danger term,"
         " three formations by possession, blocking and unmarking (Cyrus2D base 2024)",
         make_cyrus,
