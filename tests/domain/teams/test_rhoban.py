@@ -15,6 +15,7 @@ from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.teams.rhoban import (
     DEFAULT_RHOBAN,
     KickModel,
+    KickTable,
     Target,
     align_ball_pos,
     best_online,
@@ -244,7 +245,10 @@ def test_walk_from_is_the_nearest_walked_team_mate(
         assert math.isclose(got[i, 1], best[1], abs_tol=1e-9)
 
 
-def ref_online(table, ball, me, mates, opps, can_score, allow_small):  # type: ignore[no-untyped-def]
+def ref_online(
+    table: KickTable, ball: Point, me: Point, mates: np.ndarray, opps: np.ndarray, can_score: bool,
+    allow_small: bool,
+) -> np.ndarray:
     """MCKickController's bestAction, one possibility at a time (scores per kick and direction)."""
     f, acc = table.field, table.accuracy
     ix, iy = table.cell_of(ball)
