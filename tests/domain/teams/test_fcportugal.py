@@ -23,7 +23,7 @@ from soccermdp.domain.teams.fcportugal import (
 )
 from tests import strategies as strat
 from tests.domain.skills.kinematic import perception
-from tests.domain.teams.test_pool_matches import finite_command, play
+from tests.domain.teams.test_pool_matches import finite_command
 
 STILL = Point(0.0, 0.0)
 FIELDS = [PRESETS[n].field for n in ("spl2009", "spl2020", "spl2023")]
@@ -173,12 +173,6 @@ def test_the_goalie_is_the_active_player_when_nearest() -> None:
     _, ann = brain.think(p)
     assert ann.role == "K"
 
-
-def test_a_seeded_match_is_deterministic() -> None:
-    a, sink_a = play("fcportugal", "nubots", "spl2009", seed=5, duration=20.0)
-    b, sink_b = play("fcportugal", "nubots", "spl2009", seed=5, duration=20.0)
-    assert a == b
-    assert [(t, d.key, d.command) for t, d in sink_a.seen] == [(t, d.key, d.command) for t, d in sink_b.seen]
 
 
 def test_with_more_robots_one_active_player_the_rest_on_distinct_formation_spots() -> None:

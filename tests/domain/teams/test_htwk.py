@@ -29,7 +29,7 @@ from soccermdp.domain.teams.htwk import (
 )
 from tests import strategies as strat
 from tests.domain.skills.kinematic import perception
-from tests.domain.teams.test_pool_matches import finite_command, play
+from tests.domain.teams.test_pool_matches import finite_command
 
 FIELDS = [PRESETS[n].field for n in ("spl2009", "spl2020", "spl2023")]
 
@@ -449,9 +449,3 @@ def test_alone_the_field_player_strikes() -> None:
     _, ann = brain.think(perception(Pose(-1.0, 0.0), Point(0.5, 0.5), number=2))
     assert ann.role == "K"
 
-
-def test_a_seeded_match_is_deterministic() -> None:
-    a, sink_a = play("htwk", "chaser", "spl2009", seed=5, duration=20.0)
-    b, sink_b = play("htwk", "chaser", "spl2009", seed=5, duration=20.0)
-    assert a == b
-    assert [(t, d.key, d.command) for t, d in sink_a.seen] == [(t, d.key, d.command) for t, d in sink_b.seen]

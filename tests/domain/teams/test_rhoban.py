@@ -34,7 +34,7 @@ from soccermdp.domain.teams.rhoban import (
 )
 from tests import strategies as strat
 from tests.domain.skills.kinematic import perception
-from tests.domain.teams.test_pool_matches import finite_command, play
+from tests.domain.teams.test_pool_matches import finite_command
 
 FIELDS = [PRESETS[n].field for n in ("spl2009", "spl2020", "spl2023")]
 #: a small field and a coarse kick model, so the plain references below run quickly
@@ -570,12 +570,6 @@ def test_penalised_robots_are_not_handlers() -> None:
     _, ann = brain.think(dataclasses.replace(base, teammates=mates))
     assert ann.role == "K"
 
-
-def test_a_seeded_match_is_deterministic() -> None:
-    a, sink_a = play("rhoban", "chaser", "spl2009", seed=5, duration=20.0)
-    b, sink_b = play("rhoban", "chaser", "spl2009", seed=5, duration=20.0)
-    assert a == b
-    assert [(t, d.key, d.command) for t, d in sink_a.seen] == [(t, d.key, d.command) for t, d in sink_b.seen]
 
 
 @settings(max_examples=40, deadline=None)

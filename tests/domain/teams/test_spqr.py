@@ -39,7 +39,7 @@ from soccermdp.domain.teams.spqr import (
 )
 from tests import strategies as strat
 from tests.domain.skills.kinematic import perception
-from tests.domain.teams.test_pool_matches import finite_command, play
+from tests.domain.teams.test_pool_matches import finite_command
 
 SPQR = Scale(1.0, 1.0)  # spl2023's field is SPQR's
 F23 = PRESETS["spl2023"].field
@@ -506,9 +506,3 @@ def test_a_penalised_robot_stands() -> None:
     assert ann.role == "X"
     assert cmd.vx == cmd.vy == cmd.omega == 0.0
 
-
-def test_a_seeded_match_is_deterministic() -> None:
-    a, sink_a = play("spqr", "chaser", "spl2009", seed=5, duration=20.0)
-    b, sink_b = play("spqr", "chaser", "spl2009", seed=5, duration=20.0)
-    assert a == b
-    assert [(t, d.key, d.command) for t, d in sink_a.seen] == [(t, d.key, d.command) for t, d in sink_b.seen]

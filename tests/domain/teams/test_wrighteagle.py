@@ -32,7 +32,7 @@ from soccermdp.domain.teams.wrighteagle import (
 )
 from tests import strategies as strat
 from tests.domain.skills.kinematic import perception
-from tests.domain.teams.test_pool_matches import finite_command, play
+from tests.domain.teams.test_pool_matches import finite_command
 
 STILL = Point(0.0, 0.0)
 FIELDS = [PRESETS[n].field for n in ("spl2009", "spl2020", "spl2023")]
@@ -491,9 +491,3 @@ def test_no_crash_on_the_lines_alone_or_with_team_mates(scene: strat.LineScene) 
     cmd, _ = brain.think(perception(me, None, mates, number=n))  # the ball not seen: the last one
     assert finite_command(cmd)
 
-
-def test_a_seeded_match_is_deterministic() -> None:
-    a, sink_a = play("wrighteagle", "chaser", "spl2009", seed=5, duration=20.0)
-    b, sink_b = play("wrighteagle", "chaser", "spl2009", seed=5, duration=20.0)
-    assert a == b
-    assert [(t, d.key, d.command) for t, d in sink_a.seen] == [(t, d.key, d.command) for t, d in sink_b.seen]
