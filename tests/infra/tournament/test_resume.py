@@ -112,7 +112,9 @@ def _popen_here(*argv: str, cwd: Path) -> subprocess.Popen[str]:
 
 def test_ctrl_c_says_that_rerunning_resumes_and_rerunning_does(tmp_path: Path) -> None:
     db = tmp_path / "c.db"
-    proc = _popen_here(*args(db, 8, 20.0), cwd=tmp_path)
+    # 24 matches: enough left after the first recorded one that the interrupt lands mid-run
+    # (with 8, a loaded CI run once saw the last matches finish before the signal: exit 0)
+    proc = _popen_here(*args(db, 24, 20.0), cwd=tmp_path)
     try:
         wait_for(lambda: count_rows(db) >= 1 or proc.poll() is not None, 120, "a recorded match")
         assert proc.poll() is None, "the tournament finished before it could be interrupted"
@@ -131,8 +133,8 @@ def test_ctrl_c_says_that_rerunning_resumes_and_rerunning_does(tmp_path: Path) -
     assert "Traceback" not in err
     done = count_rows(db)
     assert done >= 1
-    again = _popen_here(*args(db, 8, 20.0), cwd=tmp_path)
+    again = _popen_here(*args(db, 24, 20.0), cwd=tmp_path)
     _, err2 = again.communicate(timeout=600)
     assert again.returncode == 0, err2
     assert f"{done} already in {db}" in err2
-    assert count_rows(db) == 8
+    assert count_rows(db) == 24

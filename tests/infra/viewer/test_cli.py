@@ -99,7 +99,7 @@ def test_replay_serves_the_page_until_interrupted(synthetic_log: Path) -> None:
             assert b"soccerViewer" in r.read()
     finally:
         proc.send_signal(signal.SIGINT)
-        code = proc.wait(timeout=10)
+        code = proc.wait(timeout=60)  # an upper bound: a loaded CI run once needed more than 10 s
     assert code == 130
     assert proc.stderr is not None
     assert "Traceback" not in proc.stderr.read()
