@@ -7,6 +7,9 @@ database is read or written, so a CI result depends on the commit alone.  Locall
 (ignored by git) to replay them first next time.  ``--hypothesis-profile NAME`` on the
 command line overrides either; ``--hypothesis-seed N`` replays one local run.
 A failure found once becomes an explicit ``@example`` beside its test.
+Neither profile has a deadline: speed is measured in benchmarks/, not in tests, and a
+per-example time limit fails on a loaded machine (a 0.2 s default once failed a pure-Python
+property of the nubots team while two CI runs shared the two cores).
 """
 
 from __future__ import annotations
@@ -19,8 +22,8 @@ from hypothesis import settings
 
 from soccermdp.infra import cli
 
-settings.register_profile("ci", derandomize=True, database=None, print_blob=True)
-settings.register_profile("dev")
+settings.register_profile("ci", derandomize=True, database=None, print_blob=True, deadline=None)
+settings.register_profile("dev", deadline=None)
 settings.load_profile("ci" if os.environ.get("CI", "").lower() == "true" else "dev")
 
 #: Short real matches whose logs the learning tests read: (home, away, seed, noise, seconds).

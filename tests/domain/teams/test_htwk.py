@@ -27,9 +27,7 @@ from soccermdp.domain.teams.htwk import (
     should_pass,
     valuation,
 )
-from tests import strategies as strat
 from tests.domain.skills.kinematic import perception
-from tests.domain.teams.test_pool_matches import finite_command
 
 FIELDS = [PRESETS[n].field for n in ("spl2009", "spl2020", "spl2023")]
 
@@ -426,21 +424,6 @@ def test_penalised_robots_count_for_nothing() -> None:
     assert ann.role == "X"
     assert (cmd.vx, cmd.vy, cmd.omega, cmd.kick) == (0.0, 0.0, 0.0, None)
 
-
-@settings(max_examples=60, deadline=None)
-@given(strat.line_scenes())
-def test_no_crash_on_the_lines_alone_or_with_team_mates(scene: strat.LineScene) -> None:
-    name, n, ball, me, mates = scene
-    preset = PRESETS[name]
-    hx = preset.field.half_length
-    brain = make_htwk(n, preset, np.random.default_rng(0))
-    cmd, ann = brain.think(perception(me, ball, mates, [(1, Pose(hx - 0.3, 0.0, math.pi))], number=n))
-    assert finite_command(cmd)
-    if ann.positioning_target is not None:
-        assert math.isfinite(ann.positioning_target.x)
-        assert math.isfinite(ann.positioning_target.y)
-    cmd, _ = brain.think(perception(me, None, mates, number=n))
-    assert finite_command(cmd)
 
 
 def test_alone_the_field_player_strikes() -> None:

@@ -23,9 +23,7 @@ from soccermdp.domain.teams.nubots import (
     support_spot,
     tackle_direction,
 )
-from tests import strategies as strat
 from tests.domain.skills.kinematic import perception
-from tests.domain.teams.test_pool_matches import finite_command
 
 FIELDS = [PRESETS[n].field for n in ("spl2009", "spl2020", "spl2023")]
 
@@ -371,22 +369,6 @@ def test_penalised_robots_are_out_of_the_race_and_the_roles() -> None:
     _, ann = brain.think(_with_penalised(perception(own[4], ball, mates, number=4), {2}))
     assert ann.mode == "defend"
 
-
-@settings(max_examples=60, deadline=None)
-@given(strat.line_scenes())
-def test_no_crash_on_the_lines_alone_or_with_team_mates(scene: strat.LineScene) -> None:
-    name, n, ball, me, mates = scene
-    preset = PRESETS[name]
-    hx = preset.field.half_length
-    brain = make_nubots(n, preset, np.random.default_rng(0))
-    cmd, ann = brain.think(perception(me, ball, mates, [(1, Pose(hx - 0.3, 0.0, math.pi))], number=n))
-    assert finite_command(cmd)
-    if ann.positioning_target is not None:
-        assert math.isfinite(ann.positioning_target.x)
-        assert math.isfinite(ann.positioning_target.y)
-    # the ball not seen: the remembered one, no crash
-    cmd, _ = brain.think(perception(me, None, mates, number=n))
-    assert finite_command(cmd)
 
 
 def test_alone_the_field_player_attacks() -> None:

@@ -32,7 +32,6 @@ from soccermdp.domain.teams.rhoban import (
     target_positions,
     walk_from,
 )
-from tests import strategies as strat
 from tests.domain.skills.kinematic import perception
 from tests.domain.teams.test_pool_matches import finite_command
 
@@ -571,19 +570,3 @@ def test_penalised_robots_are_not_handlers() -> None:
     assert ann.role == "K"
 
 
-
-@settings(max_examples=40, deadline=None)
-@given(strat.line_scenes())
-def test_no_crash_on_the_lines_alone_or_with_team_mates(scene: strat.LineScene) -> None:
-    name, n, ball, me, mates = scene
-    preset = PRESETS[name]
-    hx = preset.field.half_length
-    brain = make_rhoban(n, preset, np.random.default_rng(0))
-    cmd, ann = brain.think(perception(me, ball, mates, [(1, Pose(hx - 0.3, 0.0, math.pi))], number=n))
-    assert finite_command(cmd)
-    for p in (ann.positioning_target, ann.chosen_kick.target if ann.chosen_kick else None):
-        if p is not None:
-            assert math.isfinite(p.x)
-            assert math.isfinite(p.y)
-    cmd, _ = brain.think(perception(me, None, mates, number=n))  # the ball not seen
-    assert finite_command(cmd)

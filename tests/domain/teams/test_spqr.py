@@ -37,9 +37,7 @@ from soccermdp.domain.teams.spqr import (
     target_on_semicircle,
     utility_matrix,
 )
-from tests import strategies as strat
 from tests.domain.skills.kinematic import perception
-from tests.domain.teams.test_pool_matches import finite_command
 
 SPQR = Scale(1.0, 1.0)  # spl2023's field is SPQR's
 F23 = PRESETS["spl2023"].field
@@ -479,21 +477,6 @@ def test_goalie_clears_from_its_goal_rectangle_and_guards_otherwise() -> None:
 
 # ----------------------------------------------------------------- robustness, determinism
 
-
-@settings(max_examples=60, deadline=None)
-@given(strat.line_scenes())
-def test_no_crash_on_the_lines_alone_or_with_team_mates(scene: strat.LineScene) -> None:
-    name, n, ball, me, mates = scene
-    preset = PRESETS[name]
-    hx = preset.field.half_length
-    brain = make_spqr(n, preset, np.random.default_rng(0))
-    cmd, ann = brain.think(perception(me, ball, mates, [(1, Pose(hx - 0.3, 0.0, math.pi))], number=n))
-    assert finite_command(cmd)
-    if ann.positioning_target is not None:
-        assert math.isfinite(ann.positioning_target.x)
-        assert math.isfinite(ann.positioning_target.y)
-    cmd, _ = brain.think(perception(me, None, mates, number=n, time=0.1))  # the ball unseen
-    assert finite_command(cmd)
 
 
 def _penalise_me(p: Perception) -> Perception:

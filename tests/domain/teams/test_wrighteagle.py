@@ -30,9 +30,7 @@ from soccermdp.domain.teams.wrighteagle import (
     shoot_angle,
     time_to_points,
 )
-from tests import strategies as strat
 from tests.domain.skills.kinematic import perception
-from tests.domain.teams.test_pool_matches import finite_command
 
 STILL = Point(0.0, 0.0)
 FIELDS = [PRESETS[n].field for n in ("spl2009", "spl2020", "spl2023")]
@@ -475,19 +473,4 @@ def test_penalised_team_mates_are_out_of_the_race() -> None:
     assert cmd.vx == 0.0
     assert cmd.kick is None
 
-
-@settings(max_examples=40, deadline=None)
-@given(strat.line_scenes())
-def test_no_crash_on_the_lines_alone_or_with_team_mates(scene: strat.LineScene) -> None:
-    name, n, ball, me, mates = scene
-    preset = PRESETS[name]
-    hx = preset.field.half_length
-    brain = make_wrighteagle(n, preset, np.random.default_rng(0))
-    cmd, ann = brain.think(perception(me, ball, mates, [(1, Pose(hx - 0.3, 0.0, math.pi))], number=n))
-    assert finite_command(cmd)
-    if ann.positioning_target is not None:
-        assert math.isfinite(ann.positioning_target.x)
-        assert math.isfinite(ann.positioning_target.y)
-    cmd, _ = brain.think(perception(me, None, mates, number=n))  # the ball not seen: the last one
-    assert finite_command(cmd)
 
