@@ -30,3 +30,17 @@ def run_cli(
         timeout=timeout,
         check=False,
     )
+
+
+def sigint_as_a_terminal() -> None:
+    """``preexec_fn`` for a child that a test interrupts as Ctrl-C would: SIGINT's default action.
+
+    A process started in the background of a non-interactive shell (``cmd &``, as a CI runner
+    or ``nohup`` script may start the test suite) inherits SIGINT *ignored*, and Python then
+    installs no KeyboardInterrupt handler: the child would never see the test's Ctrl-C (a
+    fresh-clone run of the suite started that way failed the two Ctrl-C tests, exit 0 for 130
+    and a viewer that did not stop).  A user's terminal gives the default; so does this.
+    """
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_DFL)

@@ -15,6 +15,7 @@ import psutil
 import pytest
 
 from soccermdp.infra.tournament.plan import schedule
+from tests.infra.cli_process import sigint_as_a_terminal
 
 from .helpers import FAST, REPO, cli_argv, config, count_rows, outcome, popen, rows, wait_for
 
@@ -103,18 +104,18 @@ def test_a_worker_killed_mid_match_is_replayed_and_recorded_once(tmp_path: Path)
         assert outcome(r) == by_key[(r["team_a"], r["team_b"], r["match_index"])]
 
 
-def _popen_here(*argv: str, cwd: Path) -> subprocess.Popen[str]:
-    """``popen`` with this checkout's code on the path, whatever PYTHONPATH other tests left behind."""
+def _popen_here(*argv: str, cwd: Path, ctrl_c: bool = False) -> subprocess.Popen[str]:
+    """``popen`` with this checkout's code on the path, whatever PYTHONPATH other tests left behind.
+
+    ``ctrl_c``: the child takes SIGINT as a terminal's Ctrl-C (see ``sigint_as_a_terminal``)."""
     env = dict(os.environ, PYTHONUNBUFFERED="1", PYTHONPATH=os.pathsep.join([str(REPO / "src"), str(REPO)]))
     return subprocess.Popen(cli_argv(*argv), cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
+                            text=True, preexec_fn=sigint_as_a_terminal if ctrl_c else None)
 
 
 def test_ctrl_c_says_that_rerunning_resumes_and_rerunning_does(tmp_path: Path) -> None:
     db = tmp_path / "c.db"
-    # 24 matches: enough left after the first recorded one that the interrupt lands mid-run
-    # (with 8, a loaded CI run once saw the last matches finish before the signal: exit 0)
-    proc = _popen_here(*args(db, 24, 20.0), cwd=tmp_path)
+    proc = _popen_here(*args(db, 8, 20.0), cwd=tmp_path, ctrl_c=True)
     try:
         wait_for(lambda: count_rows(db) >= 1 or proc.poll() is not None, 120, "a recorded match")
         assert proc.poll() is None, "the tournament finished before it could be interrupted"
@@ -133,8 +134,8 @@ def test_ctrl_c_says_that_rerunning_resumes_and_rerunning_does(tmp_path: Path) -
     assert "Traceback" not in err
     done = count_rows(db)
     assert done >= 1
-    again = _popen_here(*args(db, 24, 20.0), cwd=tmp_path)
+    again = _popen_here(*args(db, 8, 20.0), cwd=tmp_path)
     _, err2 = again.communicate(timeout=600)
     assert again.returncode == 0, err2
     assert f"{done} already in {db}" in err2
-    assert count_rows(db) == 24
+    assert count_rows(db) == 8

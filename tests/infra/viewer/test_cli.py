@@ -18,6 +18,7 @@ import pytest
 
 from soccermdp.infra.cli import main
 from soccermdp.infra.viewer import PortError, start_live_viewer, start_replay_viewer
+from tests.infra.cli_process import sigint_as_a_terminal
 from tests.infra.viewer import synthetic
 from tests.infra.viewer.pixels import rgb
 from tests.infra.viewer.test_figure import ATTACK
@@ -86,6 +87,7 @@ def test_replay_serves_the_page_until_interrupted(synthetic_log: Path) -> None:
     proc = subprocess.Popen(
         [sys.executable, "-m", "soccermdp.infra.cli", "replay", str(synthetic_log), "--port", "0"],
         cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+        preexec_fn=sigint_as_a_terminal,
     )
     try:
         assert proc.stdout is not None
@@ -99,7 +101,7 @@ def test_replay_serves_the_page_until_interrupted(synthetic_log: Path) -> None:
             assert b"soccerViewer" in r.read()
     finally:
         proc.send_signal(signal.SIGINT)
-        code = proc.wait(timeout=60)  # an upper bound: a loaded CI run once needed more than 10 s
+        code = proc.wait(timeout=10)
     assert code == 130
     assert proc.stderr is not None
     assert "Traceback" not in proc.stderr.read()
