@@ -28,6 +28,7 @@ from soccermdp.domain.teams.htwk import (
     valuation,
 )
 from tests.domain.skills.kinematic import perception
+from tests.domain.teams.scenes import OWN7, team_thinks
 
 FIELDS = [PRESETS[n].field for n in ("spl2009", "spl2020", "spl2023")]
 
@@ -257,24 +258,7 @@ def test_goal_aim_is_behind_the_line_off_centre() -> None:
 def _think(
     preset_name: str, own: dict[int, Pose], ball: Point | None, opps: list[tuple[int, Pose]] | None = None
 ) -> dict[int, Annotation]:
-    preset = PRESETS[preset_name]
-    anns: dict[int, Annotation] = {}
-    for n, pose in own.items():
-        brain = make_htwk(n, preset, np.random.default_rng(0))
-        mates = [(m, p) for m, p in own.items() if m != n]
-        _, anns[n] = brain.think(perception(pose, ball, mates, opps or [], number=n))
-    return anns
-
-
-OWN7 = {
-    1: Pose(-4.2, 0.0),
-    2: Pose(0.3, 0.2),
-    3: Pose(-2.6, 1.0),
-    4: Pose(-0.8, 0.1),
-    5: Pose(-1.9, -1.0),
-    6: Pose(1.5, -1.4),
-    7: Pose(-0.5, 1.4),
-}
+    return {n: ann for n, (_, ann) in team_thinks("htwk", preset_name, own, ball, opps or ()).items()}
 
 
 def test_at_3_5_7_the_nearest_strikes_the_rest_split_front_and_back() -> None:

@@ -24,6 +24,7 @@ from soccermdp.domain.teams.nubots import (
     tackle_direction,
 )
 from tests.domain.skills.kinematic import perception
+from tests.domain.teams.scenes import OWN7, team_thinks
 
 FIELDS = [PRESETS[n].field for n in ("spl2009", "spl2020", "spl2023")]
 
@@ -59,24 +60,7 @@ def test_the_goalie_joins_the_race_only_in_our_defending_sixth() -> None:
 def _roles(
     preset_name: str, own: dict[int, Pose], ball: Point, opps: list[tuple[int, Pose]]
 ) -> dict[int, Annotation]:
-    preset = PRESETS[preset_name]
-    anns: dict[int, Annotation] = {}
-    for n, pose in own.items():
-        brain = make_nubots(n, preset, np.random.default_rng(0))
-        mates = [(m, p) for m, p in own.items() if m != n]
-        _, anns[n] = brain.think(perception(pose, ball, mates, opps, number=n))
-    return anns
-
-
-OWN7 = {
-    1: Pose(-4.2, 0.0),
-    2: Pose(0.3, 0.2),
-    3: Pose(-2.6, 1.0),
-    4: Pose(-0.8, 0.1),
-    5: Pose(-1.9, -1.0),
-    6: Pose(1.5, -1.4),
-    7: Pose(-0.5, 1.4),
-}
+    return {n: ann for n, (_, ann) in team_thinks("nubots", preset_name, own, ball, opps).items()}
 
 
 def test_with_more_robots_one_attacks_one_defends_the_rest_support() -> None:

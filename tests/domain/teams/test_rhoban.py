@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 
 from soccermdp.domain.config import PRESETS, FieldSpec
 from soccermdp.domain.frame import Point, Pose
+from soccermdp.domain.sim.types import Annotation
 from soccermdp.domain.teams.rhoban import (
     DEFAULT_RHOBAN,
     KickModel,
@@ -33,6 +34,7 @@ from soccermdp.domain.teams.rhoban import (
     walk_from,
 )
 from tests.domain.skills.kinematic import perception
+from tests.domain.teams.scenes import team_thinks
 from tests.domain.teams.test_pool_matches import finite_command
 
 FIELDS = [PRESETS[n].field for n in ("spl2009", "spl2020", "spl2023")]
@@ -505,15 +507,12 @@ def test_the_goalie_forgets_an_unseen_ball_after_a_second() -> None:
 # scenes
 
 
-def _scene(name: str, own: dict[int, Pose], ball: Point, opps: list[tuple[int, Pose]]):  # type: ignore[no-untyped-def]
-    preset = PRESETS[name]
-    anns = {}
-    for n, pose in own.items():
-        brain = make_rhoban(n, preset, np.random.default_rng(0))
-        mates = [(m, p) for m, p in own.items() if m != n]
-        cmd, anns[n] = brain.think(perception(pose, ball, mates, opps, number=n))
-        assert finite_command(cmd)
-    return anns
+def _scene(
+    name: str, own: dict[int, Pose], ball: Point, opps: list[tuple[int, Pose]]
+) -> dict[int, Annotation]:
+    thinks = team_thinks("rhoban", name, own, ball, opps)
+    assert all(finite_command(cmd) for cmd, _ in thinks.values())
+    return {n: ann for n, (_, ann) in thinks.items()}
 
 
 def test_with_3_5_7_robots_one_handler_the_others_on_distinct_targets() -> None:

@@ -31,6 +31,7 @@ from soccermdp.domain.teams.wrighteagle import (
     time_to_points,
 )
 from tests.domain.skills.kinematic import perception
+from tests.domain.teams.scenes import team_thinks
 
 STILL = Point(0.0, 0.0)
 FIELDS = [PRESETS[n].field for n in ("spl2009", "spl2020", "spl2023")]
@@ -290,14 +291,8 @@ def _think(
     opps: list[tuple[int, Pose]],
     velocity: Point = STILL,
 ) -> dict[int, Annotation]:
-    preset = PRESETS[preset_name]
-    anns: dict[int, Annotation] = {}
-    for n, pose in own.items():
-        brain = make_wrighteagle(n, preset, np.random.default_rng(0))
-        mates = [(m, p) for m, p in own.items() if m != n]
-        per = dataclasses.replace(perception(pose, ball, mates, opps, number=n), ball_velocity=velocity)
-        _, anns[n] = brain.think(per)
-    return anns
+    thinks = team_thinks("wrighteagle", preset_name, own, ball, opps, velocity)
+    return {n: ann for n, (_, ann) in thinks.items()}
 
 
 OWN7 = {
