@@ -101,8 +101,8 @@ class FormationTable:
         per-call overhead on 2- and 3-element arrays).  The triangle itself comes from a
         compiled scan when the ball is strictly inside one (:data:`INSIDE_MARGIN`), where
         scipy's directed search can only find the same one, and from scipy otherwise (issue
-        16, session 11: ``find_simplex`` cost ~200 us a call, most of it Python-level
-        overhead, on cyrus' 32-triangle tables).
+        16, session 11: ``find_simplex`` is mostly Python-level overhead on cyrus'
+        32-triangle tables; ``weights`` 1.6-2.5x, a cyrus v cyrus 7 v 7 match 1.09x).
         """
         u, v = ball
         lo_u, lo_v = self._lo_xy

@@ -95,9 +95,11 @@ KICKER_MARGIN = 0.3
 
 #: The decision parameters of ``mdp-support``, which the session-6 variants build on ...
 SUPPORT: dict[str, float | bool] = {"align_time": ALIGN_TIME, "support_when_flat": True}
+#: ... of ``mdp-nobox``'s, which session 9-11's variants build on ...
+NOBOX: dict[str, float | bool] = {**SUPPORT, "own_box_theirs": True}
 #: ... of ``mdp-duel``'s: mdp-nobox's with ``mdp-closeblock``'s block at the ball (session 9) ...
 DUEL: dict[str, float | bool] = {
-    **SUPPORT, "own_box_theirs": True, "block_radius": CLOSE_BLOCK_RADIUS, "block_reach": CLOSE_BLOCK_REACH
+    **NOBOX, "block_radius": CLOSE_BLOCK_RADIUS, "block_reach": CLOSE_BLOCK_REACH
 }
 #: ... and of ``mdp-intercept``'s kicks.
 INTERCEPT: dict[str, float | bool] = {
@@ -178,7 +180,7 @@ _TEAMS: tuple[TeamSpec, ...] = (
         "mdp-nobox",
         "mdp-support whose kicks into its own penalty area are valued as the opponents' ball there:"
         " the goalie guards and clears, it does not take passes (session 8; docs/model.md)",
-        mdp_variant(MdpVariant(), {**SUPPORT, "own_box_theirs": True}),
+        mdp_variant(MdpVariant(), NOBOX),
     ),
     TeamSpec(
         "mdp-duel",
@@ -198,14 +200,14 @@ _TEAMS: tuple[TeamSpec, ...] = (
         f" ball there walks round it to face their goal ({ALIGN_TIME:g} s per radian) while the nearest"
         " opponent walks up, so a weak kick back at our goal is no free possession (session 10;"
         " docs/model.md)",
-        mdp_variant(MdpVariant(), {**SUPPORT, "own_box_theirs": True, "align_at_target": True}),
+        mdp_variant(MdpVariant(), {**NOBOX, "align_at_target": True}),
     ),
     TeamSpec(
         "mdp-lineup",
         f"mdp-nobox whose kicker prices lining up at the ball by the approach skill's measured time,"
         f" {LINEUP_TIME:g} s per radian (mdp-nobox: {ALIGN_TIME:g}), racing the nearest opponent"
         " (session 11; docs/model.md)",
-        mdp_variant(MdpVariant(), {**SUPPORT, "own_box_theirs": True, "align_time": LINEUP_TIME}),
+        mdp_variant(MdpVariant(), {**NOBOX, "align_time": LINEUP_TIME}),
     ),
     TeamSpec(
         "mdp-keeper",
