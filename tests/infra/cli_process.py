@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -41,6 +42,4 @@ def sigint_as_a_terminal() -> None:
     fresh-clone run of the suite started that way failed the two Ctrl-C tests, exit 0 for 130
     and a viewer that did not stop).  A user's terminal gives the default; so does this.
     """
-    import signal
-
     signal.signal(signal.SIGINT, signal.SIG_DFL)

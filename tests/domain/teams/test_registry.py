@@ -8,7 +8,14 @@ import pytest
 from soccermdp.domain.config import PRESETS
 from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.sim.types import Annotation, GamePhase, RobotCommand
-from soccermdp.domain.teams.registry import ALIASES, get_team, list_aliases, list_teams
+from soccermdp.domain.teams.registry import (
+    ALIASES,
+    LINEUP_TIME,
+    decision_overrides,
+    get_team,
+    list_aliases,
+    list_teams,
+)
 from soccermdp.errors import InputError
 from tests.domain.skills.kinematic import perception
 
@@ -94,9 +101,6 @@ def test_brains_think_deterministically(name: str) -> None:
 
 def test_lineup_is_nobox_with_the_measured_lining_up_time() -> None:
     """mdp-lineup changes one number of mdp-nobox's decision: the seconds per radian."""
-    from soccermdp.domain.teams import registry
-    from soccermdp.domain.teams.registry import decision_overrides
-
     nobox, lineup = decision_overrides("mdp-nobox"), decision_overrides("mdp-lineup")
-    assert lineup == {**nobox, "align_time": registry.LINEUP_TIME}
-    assert nobox["align_time"] < registry.LINEUP_TIME
+    assert lineup == {**nobox, "align_time": LINEUP_TIME}
+    assert nobox["align_time"] < LINEUP_TIME
