@@ -8,9 +8,12 @@ import pytest
 from soccermdp.domain.config import PRESETS
 from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.sim.types import Annotation, GamePhase, RobotCommand
+from soccermdp.domain.skills.kick import SWIFT_APPROACH
+from soccermdp.domain.teams.mdp import DecisionCoreKick, MdpFactory, MdpVariant
 from soccermdp.domain.teams.registry import (
     ALIASES,
     LINEUP_TIME,
+    SWIFT_TIME,
     decision_overrides,
     get_team,
     list_aliases,
@@ -38,6 +41,7 @@ def test_lists_the_five_teams_then_the_improvements_then_the_ablations_then_the_
     assert [t.name for t in list_teams()] == [
         *NAMES, "mdp-robust", "mdp-blocking", "mdp-committed", "mdp-aligned", "mdp-closeblock",
         "mdp-support", "mdp-nobox", "mdp-duel", "mdp-duel-ours", "mdp-ready", "mdp-lineup",
+        "mdp-swift",
         "mdp-keeper", "mdp-intercept",
         "mdp-keeper-intercept", "mdp-shooter",
         "mdp-coord",
@@ -104,3 +108,12 @@ def test_lineup_is_nobox_with_the_measured_lining_up_time() -> None:
     nobox, lineup = decision_overrides("mdp-nobox"), decision_overrides("mdp-lineup")
     assert lineup == {**nobox, "align_time": LINEUP_TIME}
     assert nobox["align_time"] < LINEUP_TIME
+
+
+def test_swift_is_nobox_with_the_quicker_line_up_and_its_price() -> None:
+    """mdp-swift: mdp-nobox's decision priced at its own skill's time, and that skill."""
+    spec = get_team("mdp-swift")
+    assert isinstance(spec.make, MdpFactory)
+    assert spec.make.variant == MdpVariant(kicking=DecisionCoreKick(approach=SWIFT_APPROACH))
+    assert decision_overrides("mdp-swift") == {**decision_overrides("mdp-nobox"), "align_time": SWIFT_TIME}
+    assert SWIFT_TIME < LINEUP_TIME

@@ -6,7 +6,10 @@ time to the kick, less the straight-on time from the same distance, is what a tu
 least-squares line through the origin over every (d, turn) gives seconds per radian, the
 number ``DecisionParams.align_time`` prices (``mdp-lineup``'s ``LINEUP_TIME``).
 
-    .venv/bin/python docs/results/session11/scripts/lineup.py [--noise realistic] [--seeds 6]
+    .venv/bin/python docs/results/session11/scripts/lineup.py [--noise realistic] [--seeds 6] [--swift]
+
+``--swift`` times ``SWIFT_APPROACH``, the quicker line-up of ``mdp-swift`` (session 12); without
+it, the shared skill's defaults, as session 11 measured them.
 
 Prints the medians (s) per start distance and turn, each turn's extra time per radian, and the
 fitted line.  Seeds: 100 * i + (1 for a left turn, 0 for a right one), i < --seeds.
@@ -25,7 +28,13 @@ from soccermdp.domain.sim.noise import noise_profile
 from soccermdp.domain.sim.scenario import Scenario, scenario_state
 from soccermdp.domain.sim.spec import sim_spec
 from soccermdp.domain.sim.types import STAND, Annotation, BodySpec, Perception, RobotCommand, Side
-from soccermdp.domain.skills.kick import approach_and_kick, kick_standoff
+from soccermdp.domain.skills.kick import (
+    DEFAULT_APPROACH,
+    SWIFT_APPROACH,
+    ApproachParams,
+    approach_and_kick,
+    kick_standoff,
+)
 
 TURNS = (0, 30, 60, 90, 120, 150, 180)
 BALL = Point(0.0, 0.0)
@@ -34,12 +43,12 @@ BALL = Point(0.0, 0.0)
 class Kicker:
     """Approach the ball and kick it towards one fixed direction."""
 
-    def __init__(self, body: BodySpec, direction: float) -> None:
-        self.body, self.direction = body, direction
+    def __init__(self, body: BodySpec, direction: float, params: ApproachParams) -> None:
+        self.body, self.direction, self.params = body, direction, params
 
     def think(self, p: Perception) -> tuple[RobotCommand, Annotation]:
         ball = p.ball if p.ball is not None else BALL
-        return approach_and_kick(p, self.body, ball, self.direction, 1.0), Annotation("K")
+        return approach_and_kick(p, self.body, ball, self.direction, 1.0, self.params), Annotation("K")
 
 
 class Stand:
@@ -64,7 +73,9 @@ class FirstKick:
                 self.kick = e.time
 
 
-def kick_time(d: float, turn: float, noise: str, seed: int) -> float:
+def kick_time(
+    d: float, turn: float, noise: str, seed: int, params: ApproachParams = DEFAULT_APPROACH
+) -> float:
     p = preset("spl2009")
     spec = sim_spec(p)
     scene = Scenario(
@@ -75,7 +86,7 @@ def kick_time(d: float, turn: float, noise: str, seed: int) -> float:
     config = MatchConfig(spec, noise_profile(noise), 60.0, seed, preset_name=p.name)
     start = scenario_state(spec, scene, 60.0)
     brains = {
-        r.key: Kicker(spec.body, turn) if r.key.side is Side.HOME and r.key.number == 2 else Stand()
+        r.key: Kicker(spec.body, turn, params) if r.key.side is Side.HOME and r.key.number == 2 else Stand()
         for r in start.robots
     }
     sink = FirstKick()
@@ -87,16 +98,19 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--noise", default="realistic")
     ap.add_argument("--seeds", type=int, default=6)
+    ap.add_argument("--swift", action="store_true", help="time SWIFT_APPROACH (mdp-swift's)")
     a = ap.parse_args()
+    params = SWIFT_APPROACH if a.swift else DEFAULT_APPROACH
     standoff = kick_standoff(sim_spec(preset("spl2009")).body)
     num = den = 0.0
-    print(f"noise {a.noise}, {a.seeds} seeds a turn and side; median time to the kick (s)")
+    skill = "SWIFT_APPROACH" if a.swift else "DEFAULT_APPROACH"
+    print(f"{skill}; noise {a.noise}, {a.seeds} seeds a turn and side; median time to the kick (s)")
     print("start d (m) | " + " | ".join(f"{t} deg" for t in TURNS) + " | s/rad (fit)")
     for d in (standoff, 0.5, 1.0, 2.0):
         med = {}
         for t in TURNS:
             times = [
-                kick_time(d, sign * math.radians(t), a.noise, 100 * i + (sign > 0))
+                kick_time(d, sign * math.radians(t), a.noise, 100 * i + (sign > 0), params)
                 for i in range(a.seeds)
                 for sign in ((1,) if t == 0 else (1, -1))
             ]

@@ -9,6 +9,14 @@ a clearance circle round the ball, turned towards "behind" by at most the
 tangent angle, so its straight path never cuts the circle.  The kick is
 asked for only when the ball lies inside the kick zone (with a margin) and
 the heading error is small, because the engine refuses a kick otherwise.
+
+With ``pivot_reach`` > 0, a robot that already has the ball close in front but
+faces the wrong way turns *about the ball* instead: it turns towards the kick
+direction while stepping sideways by the ball's distance times its turn rate,
+the ball staying in front of it.  Walking round on the clearance circle costs
+about 2.4 s a radian in the engine (docs/model.md); the pivot is bounded by the
+sideways walk (0.12 m/s at ~0.2 m: about 1.6 s a radian).  Off by default, so
+every team that does not ask for it plays as before.
 """
 
 from __future__ import annotations
@@ -19,7 +27,7 @@ from dataclasses import dataclass
 from soccermdp.domain.frame import Point, Pose
 from soccermdp.domain.sim.types import BALL_RADIUS, BodySpec, KickCommand, Perception, RobotCommand
 from soccermdp.domain.skills.goto import GoToParams, Obstacle, go_to
-from soccermdp.domain.skills.motion import heading_error, to_body
+from soccermdp.domain.skills.motion import heading_error, limited, to_body, walk_scale
 
 #: Gentler than the default go-to, so the ball is not pushed on arrival; robots
 #: only push back at close range, or an opponent at the ball would keep us off it.
@@ -41,9 +49,32 @@ class ApproachParams:
     #: Stand-off growth (m per m of lateral error) on the final approach.
     funnel: float = 1.5
     walk: GoToParams = APPROACH_WALK
+    #: Pivot about the ball when it lies within this distance (m) of the robot's centre and
+    #: within ``pivot_bearing`` (rad) of straight ahead; 0 switches the pivot off.
+    pivot_reach: float = 0.0
+    pivot_bearing: float = 0.6
+    #: ... and only for a turn larger than this (rad): a smaller one is quicker stepping out.
+    pivot_min_turn: float = 0.0
+    #: Share of the sideways speed limit the pivot's orbit may use (the rest corrects drift).
+    pivot_share: float = 0.85
+    #: Gain (1/s) pulling the ball back to the kick pose's spot in the body frame.
+    pivot_gain: float = 1.0
+    #: Turn gain (1/s) of the pivot, clipped to what the sideways walk allows.
+    pivot_turn_gain: float = 2.5
+    #: Walk round the ball facing the way we walk (a NAO walks fastest forwards) instead of
+    #: facing the kick direction while farther than this (m) from the ball; the turn to the
+    #: kick direction comes nearer.  Infinite: always face the kick direction.
+    orbit_forward: float = math.inf
+    #: Smallest carrot angle (rad) ahead on the clearance circle while walking round.
+    orbit_lead: float = 0.4
 
 
 DEFAULT_APPROACH = ApproachParams()
+#: The quicker line-up of ``mdp-swift`` (session 12): pivot for turns past 2 rad at the ball,
+#: walk forwards round it beyond 0.4 m, a longer carrot.  Chosen on the engine's line-up timing
+#: (docs/results/session11/scripts/lineup.py --swift, 2 seeds), not on match results; with 6
+#: seeds 1.71 s a radian against 2.36 for DEFAULT_APPROACH over the same starts (docs/model.md).
+SWIFT_APPROACH = ApproachParams(pivot_reach=0.35, pivot_min_turn=2.0, orbit_forward=0.4, orbit_lead=0.7)
 
 
 def kick_standoff(body: BodySpec) -> float:
@@ -91,6 +122,10 @@ def approach_and_kick(
     me = perception.me.pose
     if can_kick(body, me, ball, direction, params):
         return RobotCommand(kick=KickCommand(distance))
+    if params.pivot_reach > 0.0:
+        cmd = _pivot(body, me, ball, direction, params)
+        if cmd is not None:
+            return cmd
     ux, uy = math.cos(direction), math.sin(direction)
     rx, ry = me.x - ball.x, me.y - ball.y
     a = rx * ux + ry * uy  # along the kick direction (negative: behind the ball)
@@ -104,7 +139,7 @@ def approach_and_kick(
     radius = body.radius + BALL_RADIUS + params.clearance
     rho = math.hypot(a, lat)
     turn = math.acos(radius / rho) if rho > radius else 0.0
-    turn = min(max(turn, 0.4), abs(phi) - 0.5 * params.cone, 1.2)
+    turn = min(max(turn, params.orbit_lead), abs(phi) - 0.5 * params.cone, 1.2)
     side = 1.0 if phi >= 0.0 else -1.0
     pt = phi - side * turn
     # back to the field frame: "behind" is -u, "left" is n = (-uy, ux)
@@ -112,4 +147,33 @@ def approach_and_kick(
     tx = ball.x + radius * (ca * ux - cl * uy)
     ty = ball.y + radius * (ca * uy + cl * ux)
     obstacle = Obstacle(ball, BALL_RADIUS, influence=params.clearance)
-    return go_to(perception, body, Pose(tx, ty, direction), (obstacle,), params.walk)
+    heading = math.atan2(ty - me.y, tx - me.x) if rho > params.orbit_forward else direction
+    return go_to(perception, body, Pose(tx, ty, heading), (obstacle,), params.walk)
+
+
+def _pivot(
+    body: BodySpec, me: Pose, ball: Point, direction: float, params: ApproachParams
+) -> RobotCommand | None:
+    """Turn about a ball close in front towards ``direction``; None when the ball is not there.
+
+    Turning at rate w about the ball at (bx, by) in the body frame (x ahead, y to the left)
+    keeps it still when the body walks at (w by, -w bx); the proportional terms hold the ball
+    at the kick pose's spot (s ahead, centred) against the walk's lag and the perception's
+    noise.  A walk beyond the speed ellipse is slowed as a whole, turn included.
+    """
+    bx, by = to_body(me, ball.x - me.x, ball.y - me.y)
+    if bx <= 0.0 or math.hypot(bx, by) > params.pivot_reach or abs(math.atan2(by, bx)) > params.pivot_bearing:
+        return None
+    e = heading_error(me, direction)
+    if abs(e) <= max(params.heading_tolerance, params.pivot_min_turn):
+        return None
+    s = kick_standoff(body)
+    w_max = params.pivot_share * body.max_sideways / max(bx, s)
+    w = min(max(params.pivot_turn_gain * e, -w_max), w_max)
+    k = params.pivot_gain
+    vx, vy = w * by + k * (bx - s), k * by - w * bx
+    # beyond the speed ellipse slow the whole motion, turn included, so it stays a pivot
+    scale = walk_scale(body, vx, vy)
+    if scale > 1.0:
+        vx, vy, w = vx / scale, vy / scale, w / scale
+    return limited(body, vx, vy, w)

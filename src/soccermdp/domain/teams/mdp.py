@@ -50,7 +50,7 @@ from soccermdp.domain.sim.types import (
 from soccermdp.domain.situation import RobotState, Situation, bad_heading, check_finite, check_roster
 from soccermdp.domain.skills.goalie import keep_goal, should_clear
 from soccermdp.domain.skills.goto import go_to
-from soccermdp.domain.skills.kick import approach_and_kick
+from soccermdp.domain.skills.kick import DEFAULT_APPROACH, ApproachParams, approach_and_kick
 from soccermdp.domain.teams.base import TeamBrain, is_goalie
 from soccermdp.domain.teams.bhuman import goalie_pose
 from soccermdp.domain.teams.priority import formation_target
@@ -174,11 +174,16 @@ class GuardStrategy(Protocol):
 class DecisionCoreKick:
     """The paper's kicking decision: the core's best kick, kept while it stays as good."""
 
+    #: How the kicker walks up to the ball and lines the kick up (the shared skill's defaults,
+    #: or ``SWIFT_APPROACH``, ``mdp-swift``'s quicker line-up).
+    approach: ApproachParams = DEFAULT_APPROACH
+
     def act(
         self, brain: MdpBrain, perception: Perception, d: Decision, opp_kick: KickCandidate
     ) -> tuple[RobotCommand, Annotation]:
         kick = d.kicks.kick(brain._chosen(d))
-        cmd = approach_and_kick(perception, brain.body, d.kicks.ball, kick.angle, kick.distance)
+        ball = d.kicks.ball
+        cmd = approach_and_kick(perception, brain.body, ball, kick.angle, kick.distance, self.approach)
         chosen = KickCandidate(kick.target, kick.q)
         return cmd, _annotation("K", _candidates(d), chosen, opp_kick, None, "kick", value_grid(d))
 

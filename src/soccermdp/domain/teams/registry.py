@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from soccermdp.domain.sim.types import BALL_RADIUS, BodySpec, BrainFactory
+from soccermdp.domain.skills.kick import SWIFT_APPROACH
 from soccermdp.domain.teams.bhuman import make_bhuman
 from soccermdp.domain.teams.chaser import make_chaser
 from soccermdp.domain.teams.compact import make_compact
@@ -81,6 +82,11 @@ ALIGN_TIME = 1.5
 #: ``docs/results/session11/scripts/lineup.py``, 2.2-2.5 s at every start distance), not tuned on
 #: results.  ``ALIGN_TIME`` was read from match logs' approaches (docs/results.md).
 LINEUP_TIME = 2.36
+
+#: Seconds per radian ``mdp-swift``'s quicker line-up (``SWIFT_APPROACH``) needs: measured as
+#: ``LINEUP_TIME`` was, with the same script and starts (``lineup.py --swift``; 2.08 s at the
+#: ball, 1.48-1.65 s from 0.5-2 m; docs/model.md), not tuned on results.
+SWIFT_TIME = 1.71
 
 #: ``mdp-intercept``: a robot stops a kick when its centre comes within body + ball radius of
 #: the ball's path (0.1525 m), closing in at walking speed (0.2 m/s, a NAO's ``max_forward``)
@@ -208,6 +214,15 @@ _TEAMS: tuple[TeamSpec, ...] = (
         f" {LINEUP_TIME:g} s per radian (mdp-nobox: {ALIGN_TIME:g}), racing the nearest opponent"
         " (session 11; docs/model.md)",
         mdp_variant(MdpVariant(), {**NOBOX, "align_time": LINEUP_TIME}),
+    ),
+    TeamSpec(
+        "mdp-swift",
+        "mdp-lineup whose kicker lines kicks up quicker: it pivots about the ball for turns past"
+        " 2 rad and walks forwards round it from afar (SWIFT_APPROACH), priced at that skill's"
+        f" measured {SWIFT_TIME:g} s per radian (session 12; docs/model.md)",
+        mdp_variant(
+            MdpVariant(kicking=DecisionCoreKick(approach=SWIFT_APPROACH)), {**NOBOX, "align_time": SWIFT_TIME}
+        ),
     ),
     TeamSpec(
         "mdp-keeper",
