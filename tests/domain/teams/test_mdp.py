@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -16,6 +17,7 @@ from soccermdp.domain.situation import RobotState, Situation
 from soccermdp.domain.skills.kick import kick_pose
 from soccermdp.domain.skills.motion import to_world
 from soccermdp.domain.teams.mdp import (
+    ANTICIPATE_SPEED,
     COMMIT_Q,
     BisectorGuard,
     FormationPositioning,
@@ -305,3 +307,57 @@ def test_the_variant_is_given_at_construction_and_picks_the_behaviour() -> None:
     formation = MdpBrain(3, PRESET, np.random.default_rng(0), SPEC, variant)
     _, c = formation.think(_view(own, 3, BALL))
     assert (c.role, c.mode) == ("P", "formation")
+
+
+ANTICIPATING = MdpVariant(anticipate=True)
+
+
+def _rolling(p: Perception, vx: float, vy: float) -> Perception:
+    return replace(p, ball_velocity=Point(vx, vy))
+
+
+@pytest.mark.parametrize("velocity", [(0.8, 0.3), (-1.2, 0.5), (0.0, -0.9), (2.5, 2.5)])
+def test_anticipating_team_decides_for_where_the_ball_stops(velocity: tuple[float, float]) -> None:
+    """Reference: the ball stops v^2 / 2a on along its velocity (continuous friction), on the field."""
+    vx, vy = velocity
+    a = PRESET.decision.ball_deceleration
+    k = math.hypot(vx, vy) / (2.0 * a)
+    hx, hy = PRESET.field.half_length, PRESET.field.half_width
+    rest = Point(min(max(BALL.x + k * vx, -hx), hx), min(max(BALL.y + k * vy, -hy), hy))
+    d = _decide(OWN, rest)
+    for n in (2, 3):
+        brain = MdpBrain(n, PRESET, np.random.default_rng(0), SPEC, ANTICIPATING)
+        _, ann = brain.think(_rolling(_view(OWN, n, BALL), vx, vy))
+        assert ann.role == d.roles.by_id[n].letter
+        if ann.role == "P":
+            assert ann.positioning_target == d.positioning[n].target
+        else:
+            assert ann.chosen_kick is not None
+            assert ann.chosen_kick.target == d.kicks.best_kick.target
+
+
+def test_anticipating_team_takes_a_slow_ball_where_it_is() -> None:
+    """Below ANTICIPATE_SPEED (perception noise on a ball at rest) it decides as mdp does."""
+    slow = 0.99 * ANTICIPATE_SPEED / math.sqrt(2.0)
+    for n in OWN:
+        p = _rolling(_view(OWN, n, BALL), slow, slow)
+        ours = MdpBrain(n, PRESET, np.random.default_rng(0), SPEC, ANTICIPATING).think(p)
+        assert ours == MdpBrain(n, PRESET, np.random.default_rng(0), SPEC).think(p)
+
+
+def test_anticipating_goalie_plays_the_ball_where_it_is() -> None:
+    """A ball rolling at our goal: the team decides for its rest point, the goalie guards (and
+    here comes out for) the ball it sees, as mdp's goalie does."""
+    own = {1: Pose(-2.7, 0.0, 0.0), 2: Pose(0.5, 0.4, 0.0), 3: Pose(0.8, -1.1, 0.3)}
+    scenes = ((Point(-1.0, 0.2), (-1.5, 0.0), False), (Point(-2.5, 0.3), (0.0, 0.6), True))
+    for ball, velocity, clearing in scenes:
+        p = _rolling(perception(own[1], ball, [(2, own[2]), (3, own[3])], OPP, number=1), *velocity)
+        cmd, ann = MdpBrain(1, PRESET, np.random.default_rng(0), SPEC, ANTICIPATING).think(p)
+        ref, ref_ann = MdpBrain(1, PRESET, np.random.default_rng(0), SPEC).think(p)
+        assert ann.role == "G"
+        assert ann.mode == ("clear" if clearing else "guard")
+        assert ann.positioning_target == ref_ann.positioning_target
+        if clearing:
+            assert ann.positioning_target == ball
+        else:
+            assert cmd == ref

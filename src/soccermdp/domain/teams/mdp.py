@@ -63,6 +63,16 @@ COMMIT_Q = 0.02
 COMMIT_BALL = 0.3
 #: How far (m) off the field a perceived position may be before it is clamped.
 CLAMP_MARGIN = 0.9
+#: An anticipating team (``MdpVariant.anticipate``) decides for the ball's rest point above this
+#: perceived speed (m/s): the realistic profile's velocity noise is 0.1 m/s an axis, so a ball at
+#: rest reads faster about once in a hundred perceptions, and then stops 0.09 m off at most.
+ANTICIPATE_SPEED = 0.3
+
+
+def rest_point(field: FieldSpec, ball: Point, velocity: Point, deceleration: float) -> Point:
+    """Where a ball rolling at ``velocity`` stops (continuous v^2 / 2a), on the field."""
+    k = math.hypot(velocity.x, velocity.y) / (2.0 * deceleration)
+    return clamp_ball(field, Point(ball.x + k * velocity.x, ball.y + k * velocity.y))
 
 
 def _clamp(preset: Preset, x: float, y: float) -> tuple[float, float]:
@@ -311,6 +321,10 @@ class MdpVariant:
     #: decision stays kicker while within this (m) of the nearest field player's distance to
     #: the ball (0: MODEL.md's nearest robot; MODEL.md's decision only, not ``learned``).
     kicker_margin: float = 0.0
+    #: Decide (roles, kicks, positioning) with the ball where it will stop rolling (v^2 / 2a at
+    #: the preset's ball deceleration, on the field) once it rolls faster than
+    #: ``ANTICIPATE_SPEED``; the goalie guards the ball where it is.  False: MODEL.md's ball.
+    anticipate: bool = False
 
     def __post_init__(self) -> None:
         for key in ("commit_q", "commit_ball", "kicker_margin"):
@@ -366,6 +380,11 @@ class MdpBrain(TeamBrain):
             )
             return act.command, _annotation("G", (), None, None, act.target, "guard", None)
         me = perception.me.number
+        seen = ball
+        if self.variant.anticipate:
+            vel = perception.ball_velocity
+            if math.hypot(vel.x, vel.y) > ANTICIPATE_SPEED:
+                ball = rest_point(self.field, ball, vel, self.preset.decision.ball_deceleration)
         situation = situation_of(perception, self.preset, ball)
         if self.maker.model is None:
             v = self.variant
@@ -395,6 +414,8 @@ class MdpBrain(TeamBrain):
                 return moved
         top = ev.best_kick
         clear = (top.angle, top.distance)
+        if seen is not ball:  # the goalie plays the ball where it is, not where it will stop
+            b = clamp_ball(self.field, seen)
         act = keep_goal(
             perception, self.body, self.field, b, clear, self.max_kick, guard=guard.pose(self.field, b)
         )
