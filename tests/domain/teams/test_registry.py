@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -41,7 +43,7 @@ def test_lists_the_five_teams_then_the_improvements_then_the_ablations_then_the_
     assert [t.name for t in list_teams()] == [
         *NAMES, "mdp-robust", "mdp-blocking", "mdp-committed", "mdp-aligned", "mdp-closeblock",
         "mdp-support", "mdp-nobox", "mdp-duel", "mdp-duel-ours", "mdp-ready", "mdp-lineup",
-        "mdp-swift",
+        "mdp-swift", "mdp-anticipate",
         "mdp-keeper", "mdp-intercept",
         "mdp-keeper-intercept", "mdp-shooter",
         "mdp-coord",
@@ -117,3 +119,11 @@ def test_swift_is_nobox_with_the_quicker_line_up_and_its_price() -> None:
     assert spec.make.variant == MdpVariant(kicking=DecisionCoreKick(approach=SWIFT_APPROACH))
     assert decision_overrides("mdp-swift") == {**decision_overrides("mdp-nobox"), "align_time": SWIFT_TIME}
     assert SWIFT_TIME < LINEUP_TIME
+
+
+def test_anticipate_is_swift_deciding_for_the_rest_point() -> None:
+    spec, swift = get_team("mdp-anticipate"), get_team("mdp-swift")
+    assert isinstance(spec.make, MdpFactory)
+    assert isinstance(swift.make, MdpFactory)
+    assert spec.make.variant == replace(swift.make.variant, anticipate=True)
+    assert spec.make.decision == swift.make.decision

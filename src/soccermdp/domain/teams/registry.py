@@ -225,6 +225,16 @@ _TEAMS: tuple[TeamSpec, ...] = (
         ),
     ),
     TeamSpec(
+        "mdp-anticipate",
+        "mdp-swift deciding for where a rolling ball will stop (its rest point, v^2 / 2a, once it"
+        " rolls faster than 0.3 m/s): roles, kicks and positioning anticipate; the goalie plays the"
+        " ball it sees (session 12; docs/teams.md)",
+        mdp_variant(
+            MdpVariant(kicking=DecisionCoreKick(approach=SWIFT_APPROACH), anticipate=True),
+            {**NOBOX, "align_time": SWIFT_TIME},
+        ),
+    ),
+    TeamSpec(
         "mdp-keeper",
         "mdp-support whose goalie guards like B-Human's: on the bisector of the posts' angle at the"
         " ball, as far out as covers it with its reach",
