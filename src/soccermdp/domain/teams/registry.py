@@ -418,10 +418,11 @@ _TEAMS: tuple[TeamSpec, ...] = (
         " three formations by possession, blocking and unmarking (Cyrus2D base 2024)",
         make_cyrus,
     ),
-    # the fifth held-out pool (docs/evaluation-plan.md, session 11)
+    # the fifth pool (held out in session 11, docs/evaluation-plan.md; development since session 12)
     TeamSpec(
         "rhoban",
-        "held-out pool 5: Rhoban's KidSize strategy (kid_size_public 2019): kicks chosen from a kick"
+        "development pool (held out in session 11):"
+        " Rhoban's KidSize strategy (kid_size_public 2019): kicks chosen from a kick"
         " value iteration over 0.2 m cells (kick noise, 5 s a kick, walking, -200 out) rescored online"
         " for blocking opponents and the nearest team-mate; a captain gives the ball to the least"
         " time to reach it and places the others on two attack and two defence targets; a goalie"
@@ -430,7 +431,8 @@ _TEAMS: tuple[TeamSpec, ...] = (
     ),
     TeamSpec(
         "spqr",
-        "held-out pool 5: SPQR Team's roles by a utility auction (distance, heading and persistence"
+        "development pool (held out in session 11):"
+        " SPQR Team's roles by a utility auction (distance, heading and persistence"
         " to each role's spot, in the priority striker, defender one, jolly, defender two, libero,"
         " supporter); the striker shoots at the best free goal strip, passes to a team-mate's killer"
         " spot or dribbles round opponents; the jolly waits on a pass graph in their half (spqr2024)",
@@ -438,16 +440,19 @@ _TEAMS: tuple[TeamSpec, ...] = (
     ),
     TeamSpec(
         "htwk",
-        "held-out pool 5: Nao-Team HTWK's 2016 team strategy: the nearest robot seeing the ball"
+        "development pool (held out in session 11):"
+        " Nao-Team HTWK's 2016 team strategy: the nearest robot seeing the ball"
         " strikes (passes to the mate 2.5 m ahead, dribbles, near the goal shoots), the others rate"
         " a grid of cells round an attacking or defending spot and walk to the best (HTWKStrategy)",
         make_htwk,
     ),
     TeamSpec(
         "wrighteagle",
-        "held-out pool 5: WrightEagle's interception model (everyone's first reach of the ball's"
+        "development pool (held out in session 11):"
+        " WrightEagle's interception model (everyone's first reach of the ball's"
         " predicted path) picks who goes; with the ball shoot, pass, clear, dribble or hold by its"
-        " position-evaluation net; 4-3-3 formations by situation, block and mark (WrightEagle base 2010)",
+        " position-evaluation net; 4-3-3 formations by situation, block and mark (wrighteaglebase,"
+        " 2022 commit)",
         make_wrighteagle,
     ),
 )
