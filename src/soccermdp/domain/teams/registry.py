@@ -11,6 +11,7 @@ from soccermdp.domain.teams.chaser import make_chaser
 from soccermdp.domain.teams.compact import make_compact
 from soccermdp.domain.teams.cyrus import make_cyrus
 from soccermdp.domain.teams.dominant import make_dominant
+from soccermdp.domain.teams.dutchnao import make_dutchnao
 from soccermdp.domain.teams.fcportugal import make_fcportugal
 from soccermdp.domain.teams.helios import make_helios
 from soccermdp.domain.teams.htwk import make_htwk
@@ -454,6 +455,15 @@ _TEAMS: tuple[TeamSpec, ...] = (
         " position-evaluation net; 4-3-3 formations by situation, block and mark (wrighteaglebase,"
         " 2022 commit)",
         make_wrighteagle,
+    ),
+    # the sixth held-out pool (docs/evaluation-plan.md, session 12)
+    TeamSpec(
+        "dutchnao",
+        "held-out pool 6: the Dutch Nao Team's 2012 soul: the nearest robot that sees the ball"
+        " plays it, kicking 3:1 between the posts of the first goal its head sweep finds (clearing"
+        " 1.1 rad aside when the keeper sees the ball), the others stop 0.4 m before the ball; the"
+        " keeper stands and dives (Dutchnaoteam/Development, 2012 commit)",
+        make_dutchnao,
     ),
 )
 
