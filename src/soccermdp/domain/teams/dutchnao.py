@@ -34,9 +34,10 @@ coach", two days before); we play it on, as the repository's only team-level rul
 keeper out of the election (their coach let robot 1 take ``KeepDistance`` and the ball too)
 and ``dntKeepSawBall`` as meant (theirs compares ``last - now < 1.5``, always true).  Our
 robots do not talk: team-mates are taken to see the ball, the keeper to see it within 3 m
-(their camera's range is not in the repository).  Walking and kicking are the shared skills
-(approach-and-kick lines up behind the ball for the kick direction, where their NAO kicked at
-an angle), the "dive" is a walk to the point on the keeper's lateral line, held 2 s.
+(their ``getBall`` accepts a ball anywhere on the field; the camera's range is not in the
+code).  Walking and kicking are the shared skills (approach-and-kick lines up behind the ball
+for the kick direction, where their NAO kicked at an angle), the "dive" is a walk to the point
+on the keeper's lateral line, held 2 s.
 """
 
 from __future__ import annotations
