@@ -509,7 +509,7 @@ def _sweep(name: str) -> TeamSpec:
 #: Stable names for registered teams.  ``best`` always names the strongest team: the one whose
 #: final, held-out measurement in docs/results.md is best (docs/teams.md, "The team to use");
 #: a results file records the alias and the soccermdp version, which pins what it named.
-ALIASES: dict[str, str] = {"best": "mdp-swift"}
+ALIASES: dict[str, str] = {"best": "mdp-anticipate"}
 
 
 def list_aliases() -> list[TeamSpec]:
