@@ -36,7 +36,7 @@ def test_the_command_decides_with_the_teams_parameters() -> None:
     obj = json.loads(EXAMPLE.read_text())
     s = parse_situation(obj)
     swift = replace(s.params, align_time=1.71, support_when_flat=True, own_box_theirs=True)  # written out
-    expect = decision_to_json(decide(replace(s, params=swift)))  # best: mdp-anticipate (0.10.0), a ball at rest
+    expect = decision_to_json(decide(replace(s, params=swift)))  # best: mdp-anticipate (0.10.0)
     r = run_cli("decide", str(EXAMPLE), "--team", "best")
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout) == json.loads(json.dumps(expect))
