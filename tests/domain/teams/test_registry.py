@@ -87,7 +87,7 @@ def _inputs(number: int, t: int) -> object:
     return perception(me, ball, mates, OPP, number=number, phase=phase, time=0.1 * t)
 
 
-@pytest.mark.parametrize("name", NAMES + POOL + POOL2 + POOL3 + POOL4 + POOL5 + POOL6)
+@pytest.mark.parametrize("name", [*NAMES, "mdp-swift", "best", *POOL, *POOL2, *POOL3, *POOL4, *POOL5, *POOL6])
 def test_brains_think_deterministically(name: str) -> None:
     team = get_team(name)
     preset = PRESETS["spl2009"]
