@@ -15,6 +15,7 @@ from soccermdp.domain.teams.fcportugal import make_fcportugal
 from soccermdp.domain.teams.helios import make_helios
 from soccermdp.domain.teams.htwk import make_htwk
 from soccermdp.domain.teams.hulks import make_hulks
+from soccermdp.domain.teams.magma import make_magma
 from soccermdp.domain.teams.mdp import (
     BisectorGuard,
     CoordinatedPositioning,
@@ -454,6 +455,15 @@ _TEAMS: tuple[TeamSpec, ...] = (
         " position-evaluation net; 4-3-3 formations by situation, block and mark (wrighteaglebase,"
         " 2022 commit)",
         make_wrighteagle,
+    ),
+    # the seventh held-out pool (docs/evaluation-plan.md, session 12)
+    TeamSpec(
+        "magma",
+        "held-out pool 7: magmaOffenburg's RoboCup 3D agent: the nearest to the ball (a penalty"
+        " when it is behind) kicks at the best point of 36 rays, through the goal within 9 m;"
+        " the others take ten prioritised roles (ball acceptor, man-to-man markers, wing, guards"
+        " on the goal-ball line) nearest first (magmaRelease, 2023 commit)",
+        make_magma,
     ),
 )
 
