@@ -1,4 +1,4 @@
-"""The magma team: the nearest (behind-ball penalty) kicks at the best ray point, the others take prioritised roles."""
+"""The magma team: the nearest (behind-ball penalty) kicks at the best ray point, the rest take roles."""
 
 from __future__ import annotations
 
@@ -172,12 +172,18 @@ def test_behind_the_ball_costs_two_metres() -> None:
     ball = Point(0.0, 0.0)
     assert math.isclose(attack_distance(Point(-1.0, 0.0), ball, False, False), 1.0)  # behind: 0
     assert math.isclose(attack_distance(Point(1.0, 0.0), ball, False, False), 3.0)  # in front: 180 deg
-    assert math.isclose(attack_distance(Point(0.0, 1.0), ball, False, False), 1.0 + 2.0 * (90 - math.degrees(math.atan2(1.0, HL)) - 30) / 120, abs_tol=1e-9)
+    assert math.isclose(
+        attack_distance(Point(0.0, 1.0), ball, False, False),
+        1.0 + 2.0 * (90 - math.degrees(math.atan2(1.0, HL)) - 30) / 120,
+        abs_tol=1e-9,
+    )
 
 
 @settings(max_examples=60, deadline=None)
 @given(pts, robots, robots, st.sampled_from([8.0, 16.0]))
-def test_ray_search_is_their_loops(ball: Point, own: list[tuple[float, float]], opps: list[tuple[float, float]], max_d: float) -> None:
+def test_ray_search_is_their_loops(
+    ball: Point, own: list[tuple[float, float]], opps: list[tuple[float, float]], max_d: float
+) -> None:
     own = [*own, (ball.x - 0.3, ball.y)]  # me at the ball
     got = ray_search(ball, np.array(own).reshape(-1, 2), np.array(opps).reshape(-1, 2), max_d, GH)
     want = _ref_ray_search(ball, own, opps, max_d, GH)
@@ -213,7 +219,9 @@ def test_kick_target_cases() -> None:
     assert math.isclose(_dist(t, ball), d + 3.0)
     assert math.isclose(math.atan2(t.y - ball.y, t.x - ball.x), math.atan2(-ball.y, HL - ball.x))
     # farther: the ray search
-    t, kind = kick_target(Point(-5.0, 0.0), Point(-5.3, 0.0), np.array([[-5.3, 0.0], [1.0, 0.0]]), none, False, GH)
+    t, kind = kick_target(
+        Point(-5.0, 0.0), Point(-5.3, 0.0), np.array([[-5.3, 0.0], [1.0, 0.0]]), none, False, GH
+    )
     assert kind == "pass"
     want = _ref_ray_search(Point(-5.0, 0.0), [(-5.3, 0.0), (1.0, 0.0)], [], 16.0, GH)
     assert t == want
@@ -240,7 +248,7 @@ def test_role_spots_follow_their_formulas(ball: Point) -> None:
     a = ball_acceptor(ball, ball)
     assert min((-HL + 1.8) / 2, ball.x + 5.0) <= a.x <= HL - 4.0  # deep defence: not clamped (theirs)
     assert abs(a.y) <= 10.0
-    if -9.6 <= ball.x and ball.x + 6.0 <= HL - 6.0:
+    if ball.x >= -9.6 and ball.x + 6.0 <= HL - 6.0:
         assert a == Point(max((-HL + 1.8) / 2, ball.x + 6.0), max(-6.0, min(6.0, ball.y)))
 
 
@@ -288,8 +296,13 @@ def _ref_assign(players: list[tuple[int, Point]], roles: list[RoleTarget]) -> di
     return out
 
 
-@given(st.lists(st.tuples(xs, ys), min_size=1, max_size=9), st.lists(st.tuples(xs, ys, st.floats(0, 10)), min_size=10, max_size=10))
-def test_assign_is_the_greedy_by_priority(players: list[tuple[float, float]], roles: list[tuple[float, float, float]]) -> None:
+@given(
+    st.lists(st.tuples(xs, ys), min_size=1, max_size=9),
+    st.lists(st.tuples(xs, ys, st.floats(0, 10)), min_size=10, max_size=10),
+)
+def test_assign_is_the_greedy_by_priority(
+    players: list[tuple[float, float]], roles: list[tuple[float, float, float]]
+) -> None:
     ps = [(k + 2, Point(x, y)) for k, (x, y) in enumerate(players)]
     rs = [RoleTarget(ROLES[i][0], Point(x, y), pr, "m") for i, (x, y, pr) in enumerate(roles)]
     got = assign(ps, rs)
@@ -335,7 +348,9 @@ def test_scale_maps_our_fields_onto_thirty_by_twenty() -> None:
 # ------------------------------------------------------------------------------ whole scenes
 
 
-def _think(preset_name: str, own: dict[int, Pose], ball: Point, opps: list[tuple[int, Pose]] | None = None) -> dict[int, Annotation]:
+def _think(
+    preset_name: str, own: dict[int, Pose], ball: Point, opps: list[tuple[int, Pose]] | None = None
+) -> dict[int, Annotation]:
     return {n: ann for n, (_, ann) in team_thinks("magma", preset_name, own, ball, opps or ()).items()}
 
 
@@ -377,7 +392,9 @@ def test_the_attacker_shoots_near_their_goal() -> None:
     assert ann.positioning_target is not None
     aim = ann.positioning_target
     # through the goal centre
-    assert math.isclose(math.atan2(aim.y - ball.y, aim.x - ball.x), math.atan2(-ball.y, f.half_length - ball.x), abs_tol=1e-9)
+    assert math.isclose(
+        math.atan2(aim.y - ball.y, aim.x - ball.x), math.atan2(-ball.y, f.half_length - ball.x), abs_tol=1e-9
+    )
     assert ann.chosen_kick is not None
     assert math.isclose(_dist(ann.chosen_kick.target, ball), min(max(_dist(aim, ball), 1.125), 4.5))
     # far from it: the ray search (pass), and every kick goes forwards of the 90 deg rays
@@ -398,7 +415,9 @@ def test_the_goalie_stays_home_and_comes_out_only_in_the_critical_area() -> None
     assert -hx <= t.x <= -hx + 0.5
     assert abs(t.y) <= 0.75
     # ball in the critical area (x < -11.7 magma = -3.51 m), goalie nearest: it attacks
-    anns = _think("spl2020", {1: Pose(-hx + 0.3, 0.0), 2: Pose(0.0, 0.0), 3: Pose(1.0, 1.0)}, Point(-3.9, 0.2))
+    anns = _think(
+        "spl2020", {1: Pose(-hx + 0.3, 0.0), 2: Pose(0.0, 0.0), 3: Pose(1.0, 1.0)}, Point(-3.9, 0.2)
+    )
     assert anns[1].role == "G"
     assert anns[1].mode in ("pass", "forward", "cross")
     assert anns[1].chosen_kick is not None
@@ -441,9 +460,13 @@ def test_penalised_robots_count_for_nothing_and_a_penalised_me_stands() -> None:
     ball = Point(0.5, 0.0)
     brain = make_magma(3, preset, np.random.default_rng(0))
     base = perception(own[3], ball, [(1, own[1]), (2, own[2])], number=3, time=9.0)
-    pen = dataclasses.replace(base, teammates=tuple(dataclasses.replace(r, penalised=r.number == 2) for r in base.teammates))
+    pen = dataclasses.replace(
+        base, teammates=tuple(dataclasses.replace(r, penalised=r.number == 2) for r in base.teammates)
+    )
     assert brain.think(pen)[1].role == "K"
     p = perception(own[2], ball, [(1, own[1]), (3, own[3])], number=2)
-    cmd, ann = make_magma(2, preset, np.random.default_rng(0)).think(dataclasses.replace(p, me=dataclasses.replace(p.me, penalised=True)))
+    cmd, ann = make_magma(2, preset, np.random.default_rng(0)).think(
+        dataclasses.replace(p, me=dataclasses.replace(p.me, penalised=True))
+    )
     assert ann.role == "X"
     assert (cmd.vx, cmd.vy, cmd.omega, cmd.kick) == (0.0, 0.0, 0.0, None)

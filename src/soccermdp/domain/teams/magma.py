@@ -87,6 +87,7 @@ HW = 10.0
 PENALTY_DEPTH = 1.8
 PENALTY_HALF = 3.0
 MAGMA_GOAL_HALF = 1.05
+BIG = float(np.finfo(np.float64).max)
 #: ``MovableObject.isMoving``: speed above 0.01 m a cycle of 20 ms (m/s)
 MOVING = 0.5
 
@@ -212,6 +213,14 @@ def _nearest(pts: FloatArray, robots: FloatArray) -> FloatArray:
     return out
 
 
+def nearest1(x: float, y: float, robots: FloatArray) -> float:
+    """The distance from (x, y) to the nearest row of ``robots`` (float max if none): one point."""
+    best = BIG
+    for rx, ry in robots.tolist():
+        best = min(best, math.hypot(x - rx, y - ry))
+    return best
+
+
 def ray_utility(
     pos: FloatArray, ball: Point, own_d: FloatArray, opp_d: FloatArray
 ) -> FloatArray:
@@ -309,7 +318,7 @@ def kick_target(
     d = ball.distance_to(goal)
     if d < 9.0:
         return on_line_end(goal, ball, d + 3.0), "shoot"
-    near = _nearest(np.array([[me.x, me.y]]), opps)[0]
+    near = nearest1(me.x, me.y, opps)
     max_d = 16.0 / 2.0 if near < 1.5 else 16.0
     found = ray_best(ball, own, opps, max_d, goal_half)
     if found is None:
@@ -424,14 +433,25 @@ def ball_guard(kind: str, x_offset: float, future: Point, my_goal_distance: floa
     return Point(min(max(p.x, -HL), HL - 3.0), limit_abs(p.y, HW - 0.5))
 
 
+def _area(upper: bool) -> FloatArray:
+    """The grid of :func:`react_area` round x = 0: x -2 .. 2, y 0 .. 5 (upper) or -5 .. 0, 1 m apart,
+    x-major as their loops."""
+    xs = -2.0 + np.arange(5.0)
+    ys = np.arange(0.0, HW / 2.0 + 0.5) if upper else -HW / 2.0 + np.arange(0.0, HW / 2.0 + 0.5)
+    gx, gy = np.meshgrid(xs, ys, indexing="ij")
+    out: FloatArray = np.stack([gx.ravel(), gy.ravel()], axis=1)
+    return out
+
+
+_AREA_UPPER = _area(True)
+_AREA_LOWER = _area(False)
+
+
 def react_area(ball: Point, upper: bool, players: FloatArray) -> Point:
     """``ReactToGameState`` offensive positioning: the cell of a 1 m grid round x = (ball + 15) / 2
     (+-2 m), over the upper / lower quarter of the width, farthest from every robot seen."""
     tx = (ball.x + HL) / 2.0
-    xs = tx - 2.0 + np.arange(5.0)
-    ys = np.arange(0.0, HW / 2.0 + 0.5) if upper else -HW / 2.0 + np.arange(0.0, HW / 2.0 + 0.5)
-    gx, gy = np.meshgrid(xs, ys, indexing="ij")
-    pts = np.stack([gx.ravel(), gy.ravel()], axis=1)
+    pts = (_AREA_UPPER if upper else _AREA_LOWER) + np.array([tx, 0.0])
     if players.shape[0] == 0:
         return Point(float(pts[0, 0]), float(pts[0, 1]))
     u = _nearest(pts, players)
@@ -479,9 +499,11 @@ def open_space(default: Point, ball: Point, opps: FloatArray) -> tuple[Point, bo
     target-ball moves the target 1 .. 3 m sideways, to the least "distance to their goal - nearest
     opponent"."""
     d_ball = default.distance_to(ball)
+    rows = opps.tolist()
     in_way = any(
-        d_ball > default.distance_to(Point(ox, oy)) and line_distance(default, ball, Point(ox, oy)) < 0.5
-        for ox, oy in opps.tolist()
+        d_ball > math.hypot(default.x - ox, default.y - oy)
+        and line_distance(default, ball, Point(ox, oy)) < 0.5
+        for ox, oy in rows
     )
     if not in_way:
         return default, False
@@ -489,8 +511,8 @@ def open_space(default: Point, ball: Point, opps: FloatArray) -> tuple[Point, bo
     for i in range(1, 4):
         for s in (1.0, -1.0):
             q = Point(default.x, limit_abs(default.y + s * i, HW))
-            near = float(_nearest(np.array([[q.x, q.y]]), opps)[0])
-            u = q.distance_to(Point(HL, 0.0)) - near
+            near = min(math.hypot(q.x - ox, q.y - oy) for ox, oy in rows)
+            u = math.hypot(q.x - HL, q.y) - near
             if u < best:
                 best, out = u, q
     return out, True
@@ -547,6 +569,7 @@ def role_targets(s: Scene) -> list[RoleTarget]:
     """Every role's target (``update``: position, then ``avoidGoal``) and priority, in role order."""
     goal = Point(-HL, 0.0)
     out: list[RoleTarget] = []
+    areas: dict[bool, Point] = {}  # the two react areas (they depend on the half only)
     for name, base in ROLES:
         mode = name
         if name == "BallAcceptor":
@@ -565,7 +588,9 @@ def role_targets(s: Scene) -> list[RoleTarget]:
             if s.hold:
                 t = s.me
             elif s.much_closer:
-                t = react_area(s.ball, upper, s.players)
+                if upper not in areas:
+                    areas[upper] = react_area(s.ball, upper, s.players)
+                t = areas[upper]
             else:
                 t = ball_guard(kind, off, s.future, s.me.distance_to(goal))
                 moved = False
@@ -687,7 +712,7 @@ class MagmaBrain(TeamBrain):
         b2 = s.to_magma(roll(b_ours, vel, 2.0, self.decel)) if moving else b  # getFuturePosition(100)
         pos = dict(cands)
         own_min = pos[attacker].distance_to(b) if attacker in pos else my.distance_to(b)
-        opp_min = float(_nearest(np.array([[b.x, b.y]]), opps)[0]) if opps.shape[0] else math.inf
+        opp_min = nearest1(b.x, b.y, opps) if opps.shape[0] else math.inf
         held = self.their_kickoff_time is not None and perception.time - self.their_kickoff_time < 10.0
         everyone = np.concatenate([_xy(alive, s), opps]).reshape(-1, 2)
         scene = Scene(
