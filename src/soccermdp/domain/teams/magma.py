@@ -48,7 +48,10 @@ m/s on 30 m, ours 0.2 m/s on 9 m (0.67 magma m/s): times are kept.
 position with a kick as long as its distance (within the preset's kicks), go-to facing the ball
 for the role targets; the ball's future is a straight roll at our carpet's deceleration; no
 ball search (the remembered ball), no pass mode / free kicks / corner kicks (our referee has none),
-no lying robots, no goalie dives; the interception point of a rolling ball is the ball.
+no lying robots, no goalie dives; the interception point of a rolling ball is the ball.  Ours, not
+theirs: the attacker keeps its last ray point while the ball stays within 1 magma m and that
+point's utility is within :attr:`MagmaBrain.keep_pass` of the best (under our perception noise the
+best ray point jumped from think to think).  docs/teams.md has the whole account.
 """
 
 from __future__ import annotations
