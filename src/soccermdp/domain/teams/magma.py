@@ -224,9 +224,7 @@ def nearest1(x: float, y: float, robots: FloatArray) -> float:
     return best
 
 
-def ray_utility(
-    pos: FloatArray, ball: Point, own_d: FloatArray, opp_d: FloatArray
-) -> FloatArray:
+def ray_utility(pos: FloatArray, ball: Point, own_d: FloatArray, opp_d: FloatArray) -> FloatArray:
     """``KickPositionProfilerGoal.estimateUtility`` away from their goal (ball 9 m or more from it):
     own-player + opponent + distance + goal utility at each point of ``pos`` (..., 2)."""
     own = np.where(own_d > 3.0, -10.0, np.where(own_d < 1.0, 3.0, 3.0 - own_d + 1.0))
@@ -698,9 +696,7 @@ class MagmaBrain(TeamBrain):
         keeper = self.goalie or is_goalie(me)
         kickoff = perception.our_kickoff
         critical = in_critical_area(b, s.goal)
-        cands = [
-            (r.number, s.to_magma(r.pose.point)) for r in alive if critical or not is_goalie(r)
-        ]
+        cands = [(r.number, s.to_magma(r.pose.point)) for r in alive if critical or not is_goalie(r)]
         cands.append((me.number, my))
         attacker = closest(cands, me.number, b3, kickoff)
         opps = _xy([r for r in perception.opponents if not r.penalised], s)
@@ -719,7 +715,12 @@ class MagmaBrain(TeamBrain):
         held = self.their_kickoff_time is not None and perception.time - self.their_kickoff_time < 10.0
         everyone = np.concatenate([_xy(alive, s), opps]).reshape(-1, 2)
         scene = Scene(
-            b, b2, my, mates_xy, opps, everyone,
+            b,
+            b2,
+            my,
+            mates_xy,
+            opps,
+            everyone,
             opps.shape[0] == 0 or opp_min - own_min > 2.0,
             held and b.x > 0.0,
             s.goal,
