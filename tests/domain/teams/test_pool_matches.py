@@ -30,6 +30,7 @@ POOL = (
     "htwk",
     "wrighteagle",
     "dutchnao",
+    "magma",
 )
 PRESETS = ("spl2009", "spl2020", "spl2023")
 
@@ -119,6 +120,7 @@ def test_pool_teams_play_each_other() -> None:
         ("htwk", "chaser"),
         ("wrighteagle", "chaser"),
         ("dutchnao", "chaser"),
+        ("magma", "chaser"),
     ):
         score, sink = play(home, away, "spl2009", seed=3, duration=10.0)
         assert all(finite_command(d.command) for _, d in sink.seen)

@@ -37,6 +37,8 @@ POOL4 = ["nubots", "roboteam", "fcportugal", "cyrus"]
 POOL5 = ["rhoban", "spqr", "htwk", "wrighteagle"]
 #: The sixth held-out pool (docs/evaluation-plan.md, session 12).
 POOL6 = ["dutchnao"]
+#: The seventh held-out pool (docs/evaluation-plan.md, session 12).
+POOL7 = ["magma"]
 OWN = [(1, Pose(-2.7, 0.0, 0.0)), (2, Pose(-0.4, 0.3, 0.2)), (3, Pose(-1.2, -1.0, 0.5))]
 OPP = [(1, Pose(2.7, 0.0, 3.1)), (2, Pose(0.9, -0.2, 3.0)), (3, Pose(1.5, 1.1, -3.0))]
 
@@ -52,7 +54,7 @@ def test_lists_the_five_teams_then_the_improvements_then_the_ablations_then_the_
         "mdp-learned", "mdp-learned-shots",
         "mdp-formation", "mdp-noopp", "mdp-chaserkick",
         *POOL, *POOL2, *POOL3, *POOL4, *POOL5,
-        *POOL6,
+        *POOL6, *POOL7,
     ]
     for t in list_teams():
         assert get_team(t.name) is t
@@ -87,7 +89,9 @@ def _inputs(number: int, t: int) -> object:
     return perception(me, ball, mates, OPP, number=number, phase=phase, time=0.1 * t)
 
 
-@pytest.mark.parametrize("name", [*NAMES, "mdp-swift", "best", *POOL, *POOL2, *POOL3, *POOL4, *POOL5, *POOL6])
+@pytest.mark.parametrize(
+    "name", [*NAMES, "mdp-swift", "best", *POOL, *POOL2, *POOL3, *POOL4, *POOL5, *POOL6, *POOL7]
+)
 def test_brains_think_deterministically(name: str) -> None:
     team = get_team(name)
     preset = PRESETS["spl2009"]

@@ -16,6 +16,7 @@ from soccermdp.domain.teams.fcportugal import make_fcportugal
 from soccermdp.domain.teams.helios import make_helios
 from soccermdp.domain.teams.htwk import make_htwk
 from soccermdp.domain.teams.hulks import make_hulks
+from soccermdp.domain.teams.magma import make_magma
 from soccermdp.domain.teams.mdp import (
     BisectorGuard,
     CoordinatedPositioning,
@@ -464,6 +465,15 @@ _TEAMS: tuple[TeamSpec, ...] = (
         " 1.1 rad aside when the keeper sees the ball), the others stop 0.4 m before the ball; the"
         " keeper stands and dives (Dutchnaoteam/Development, 2012 commit)",
         make_dutchnao,
+    ),
+    # the seventh held-out pool (docs/evaluation-plan.md, session 12)
+    TeamSpec(
+        "magma",
+        "held-out pool 7: magmaOffenburg's RoboCup 3D agent: the nearest to the ball (a penalty"
+        " when it is behind) kicks at the best point of 36 rays, through the goal within 9 m;"
+        " the others take ten prioritised roles (ball acceptor, man-to-man markers, wing, guards"
+        " on the goal-ball line) nearest first (magmaRelease, 2023 commit)",
+        make_magma,
     ),
 )
 
