@@ -38,6 +38,7 @@ from soccermdp.domain.teams.roboteam import make_roboteam
 from soccermdp.domain.teams.runswift import make_runswift
 from soccermdp.domain.teams.spqr import make_spqr
 from soccermdp.domain.teams.stp import make_stp
+from soccermdp.domain.teams.thunderbots import make_thunderbots
 from soccermdp.domain.teams.tigers import make_tigers
 from soccermdp.domain.teams.villa import make_villa
 from soccermdp.domain.teams.voronoi import make_voronoi
@@ -454,6 +455,16 @@ _TEAMS: tuple[TeamSpec, ...] = (
         " position-evaluation net; 4-3-3 formations by situation, block and mark (wrighteaglebase,"
         " 2022 commit)",
         make_wrighteagle,
+    ),
+    # the seventh held-out pool (docs/evaluation-plan.md, session 12)
+    TeamSpec(
+        "thunderbots",
+        "held-out pool 7: UBC Thunderbots' STP AI (Small Size League): a possession tracker picks"
+        " offense (the attacker shoots into the widest open stretch of the goal, passes by their"
+        " six-factor pass rating with a falling threshold, or keeps the ball away; the others at the"
+        " best of eighteen receiving zones) or defense (crease defenders in the shot cones, pass"
+        " defenders, a shadower); their goalie (UBC-Thunderbots/Software, 2026 commit)",
+        make_thunderbots,
     ),
 )
 
