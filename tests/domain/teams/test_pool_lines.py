@@ -21,7 +21,7 @@ from tests import strategies as strat
 from tests.domain.skills.kinematic import perception
 from tests.domain.teams.test_pool_matches import finite_annotation, finite_command
 
-TEAMS = ("nubots", "rhoban", "spqr", "htwk", "wrighteagle")
+TEAMS = ("nubots", "rhoban", "spqr", "htwk", "wrighteagle", "thunderbots")
 
 
 @pytest.mark.parametrize("team", TEAMS)

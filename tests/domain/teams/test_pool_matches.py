@@ -29,6 +29,7 @@ POOL = (
     "spqr",
     "htwk",
     "wrighteagle",
+    "thunderbots",
 )
 PRESETS = ("spl2009", "spl2020", "spl2023")
 
@@ -117,6 +118,7 @@ def test_pool_teams_play_each_other() -> None:
         ("spqr", "chaser"),
         ("htwk", "chaser"),
         ("wrighteagle", "chaser"),
+        ("thunderbots", "chaser"),
     ):
         score, sink = play(home, away, "spl2009", seed=3, duration=10.0)
         assert all(finite_command(d.command) for _, d in sink.seen)

@@ -35,6 +35,8 @@ POOL3 = ["hulks", "naoth", "tigers", "stp"]
 POOL4 = ["nubots", "roboteam", "fcportugal", "cyrus"]
 #: The fifth held-out pool (docs/evaluation-plan.md, session 11).
 POOL5 = ["rhoban", "spqr", "htwk", "wrighteagle"]
+#: The seventh held-out pool (docs/evaluation-plan.md, session 12).
+POOL7 = ["thunderbots", "magma"]
 OWN = [(1, Pose(-2.7, 0.0, 0.0)), (2, Pose(-0.4, 0.3, 0.2)), (3, Pose(-1.2, -1.0, 0.5))]
 OPP = [(1, Pose(2.7, 0.0, 3.1)), (2, Pose(0.9, -0.2, 3.0)), (3, Pose(1.5, 1.1, -3.0))]
 
@@ -50,6 +52,7 @@ def test_lists_the_five_teams_then_the_improvements_then_the_ablations_then_the_
         "mdp-learned", "mdp-learned-shots",
         "mdp-formation", "mdp-noopp", "mdp-chaserkick",
         *POOL, *POOL2, *POOL3, *POOL4, *POOL5,
+        "thunderbots",  # POOL7 on this branch (magma is written on its own; merged: *POOL7)
     ]
     for t in list_teams():
         assert get_team(t.name) is t
@@ -84,7 +87,7 @@ def _inputs(number: int, t: int) -> object:
     return perception(me, ball, mates, OPP, number=number, phase=phase, time=0.1 * t)
 
 
-@pytest.mark.parametrize("name", NAMES + POOL + POOL2 + POOL3 + POOL4 + POOL5)
+@pytest.mark.parametrize("name", NAMES + POOL + POOL2 + POOL3 + POOL4 + POOL5 + POOL7[:1])
 def test_brains_think_deterministically(name: str) -> None:
     team = get_team(name)
     preset = PRESETS["spl2009"]

@@ -236,9 +236,9 @@ def shot_obstacles(origin: Point, robots: FloatArray) -> FloatArray:
 def kick_time(v0: float, along: float, decel: float) -> float:  # pragma: no cover - compiled
     """When a ball kicked at ``v0`` decelerating at ``decel`` is ``along`` m on (inf: never)."""
     disc = v0 * v0 - 2.0 * decel * along
-    if disc < 0.0:
+    if disc < -1e-9 * v0 * v0:
         return math.inf
-    return (v0 - math.sqrt(disc)) / decel
+    return (v0 - math.sqrt(max(disc, 0.0))) / decel  # (a pass's own end: rounding, not "never")
 
 
 @dataclass(frozen=True, slots=True)
@@ -1014,7 +1014,10 @@ class ThunderbotsBrain(TeamBrain):
             direction = math.atan2(target.y - b.y, target.x - b.x)
             cmd = approach_and_kick(perception, self.body, b, direction, d)
             return cmd, Annotation(
-                "G", chosen_kick=KickCandidate(ideal_target(b, direction, d), 0.0), mode="clear"
+                "G",
+                chosen_kick=KickCandidate(ideal_target(b, direction, d), 0.0),
+                positioning_target=b,
+                mode="clear",
             )
         spot = goalie_spot(f, b, self.s, self.body.radius, p)
         return face_ball_at(perception, self.body, spot, b), Annotation(
