@@ -513,7 +513,7 @@ def test_with_their_robot_on_the_ball_everyone_defends_in_front_of_our_goal() ->
     own = {n: p for n, p in OWN7.items() if n <= 5}
     out = _twice("spl2023", own, ball, opps)
     modes = {n: a.mode for n, a in out.items() if n != 1}
-    assert all(m in {"crease", "passdef", "shadow", "steal"} for m in modes.values()), modes
+    assert all(m in {"crease", "passdef", "shadow", "shadowball", "steal"} for m in modes.values()), modes
     assert sum(m == "crease" for m in modes.values()) == 2
     creases = [a.positioning_target for n, a in out.items() if a.mode == "crease"]
     area = own_penalty_area(f)

@@ -664,6 +664,15 @@ def goal_crossing(field: FieldSpec, ball: Point, velocity: Point, radius: float)
     return Point(-hx, y) if abs(y) <= g else None
 
 
+def shot_blocked(field: FieldSpec, ball: Point, me: Point) -> bool:
+    """``blockedShot``: the ray from the ball through me meets our goal mouth."""
+    dx, dy = me.x - ball.x, me.y - ball.y
+    if dx >= 0.0:
+        return False
+    t = (-field.half_length - ball.x) / dx
+    return abs(ball.y + t * dy) <= field.goal_width / 2.0
+
+
 def closest_on_segment(q: Point, a: Point, b: Point) -> Point:
     """The point of the segment a-b nearest ``q``."""
     dx, dy = b.x - a.x, b.y - a.y
@@ -920,15 +929,16 @@ class ThunderbotsBrain(TeamBrain):
                 spots.append(q if q is not None else self.crease_fallback(sixth, inflate))
                 faces.append(a.target)
                 modes.append("crease")
-            elif aggressive and "shadow" not in modes and threats:
+            elif aggressive and not {"shadow", "shadowball"} & set(modes) and threats:
                 t, has_ball = threats[0]
-                to = Point(-f.half_length, 0.0) if has_ball else b
-                dx, dy = to.x - t.x, to.y - t.y
-                n = math.hypot(dx, dy) or 1.0
                 dist = p.shadowing_distance / p.robot_radius * self.body.radius
-                spots.append(Point(t.x + dx / n * dist, t.y + dy / n * dist))
+                # blockShot: off the ball towards our goal; blockPass: off the threat towards the ball
+                frm, to = (b, Point(-f.half_length, 0.0)) if has_ball else (t, b)
+                dx, dy = to.x - frm.x, to.y - frm.y
+                n = math.hypot(dx, dy) or 1.0
+                spots.append(Point(frm.x + dx / n * dist, frm.y + dy / n * dist))
                 faces.append(b)
-                modes.append("shadow")
+                modes.append("shadow" if not has_ball else "shadowball")
             else:
                 spots.append(a.target)
                 faces.append(b)
@@ -939,6 +949,9 @@ class ThunderbotsBrain(TeamBrain):
             return face_ball_at(perception, self.body, spot, b), Annotation(
                 "P", positioning_target=spot, mode="idle"
             )
+        if modes[taken] == "shadowball" and shot_blocked(f, b, me.pose.point):
+            # goAndSteal: the shot is blocked, so take the ball (dribbling it towards their goal)
+            return self.kick(perception, b, Point(f.half_length, 0.0), self.min_kick, "steal", 0.0)
         spot = on_field(spots[taken], f.half_length, f.half_width, 0.05)
         face = faces[taken]
         heading = math.atan2(face.y - spot.y, face.x - spot.x)
