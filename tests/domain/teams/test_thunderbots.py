@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -523,7 +524,7 @@ def test_with_their_robot_on_the_ball_everyone_defends_in_front_of_our_goal() ->
 def test_the_attacker_leaves_a_ball_in_our_area_to_the_goalie() -> None:
     own = {1: Pose(-4.2, 0.0), 2: Pose(-3.0, 0.3), 3: Pose(0.0, 1.0)}
     out = team_thinks("thunderbots", "spl2020", own, Point(-4.0, 0.3), [(1, Pose(4.2, 0.0, math.pi))])
-    assert out[2][1].mode == "wait"
+    assert out[2][1].mode == "leave"
     assert out[1][1].mode == "clear"
 
 
@@ -541,3 +542,26 @@ def test_same_seed_same_thinks() -> None:
                 seq.append((cmd, ann.mode, ann.positioning_target))
         runs.append(seq)
     assert runs[0] == runs[1]
+
+
+def test_the_goalie_keeps_clearing_while_the_ball_stays_in_the_grown_area() -> None:
+    preset = PRESETS["spl2020"]
+    goalie = make_thunderbots(1, preset, np.random.default_rng(0))
+    me, mates, opps = Pose(-4.3, 0.0), [(2, Pose(0.0, 1.0))], [(1, Pose(4.2, 0.0, math.pi))]
+    ball = Point(-4.0, 0.3)
+    _, a = goalie.think(perception(me, ball, mates, opps, number=1, time=0.0))
+    assert a.mode == "clear"  # slow, in our area: their pivot chip
+    moving = dataclasses.replace(
+        perception(me, ball, mates, opps, number=1, time=0.1), ball_velocity=Point(-0.4, 0.0)
+    )
+    _, a = goalie.think(moving)
+    assert a.mode == "clear"  # the chip state holds: no panic while the ball is in the area
+    fresh = make_thunderbots(1, preset, np.random.default_rng(0))
+    shot = dataclasses.replace(
+        perception(me, Point(-2.0, 0.2), mates, opps, number=1, time=0.0), ball_velocity=Point(-1.0, -0.05)
+    )
+    _, a = fresh.think(shot)
+    assert a.mode == "panic"
+    t = a.positioning_target
+    assert t is not None
+    assert t == closest_on_segment(Point(me.x, me.y), Point(-2.0, 0.2), Point(-4.5, 0.2 - 0.05 * 2.5))

@@ -31,23 +31,32 @@ its own picture and keeps the part that is its own.
   rank, + 0.5 alone in their angle) give crease defenders on the defense area's edge in the
   shot cone (1/6, 3/6, 5/6), at most two, the first lane twice; passing lanes from the first
   threat give pass defenders at their middles.  With more of ours than of theirs behind the
-  ball, one pass defender shadows the first threat (0.36 m off it).  A defender nearest the
-  ball, three times nearer it than the opponent nearest to it, within 1 m, the ball slow,
+  ball, one pass defender shadows the first threat (0.36 m off it: towards the ball, or, when
+  it has the ball, off the ball towards our goal, and once that blocks the shot it steals the
+  ball).  A defender nearest the ball, three times nearer it than the opponent nearest to it,
+  within 1 m, the ball slow (0.5 m/s),
   takes it (``ballNearbyWithoutThreat``).
 * **Goalie** (``GoalieFSM``): at the post when the ball is within half a defense-area depth of
   our goal line; else on the ball's line from the goal centre, 0.3 m out, in our half moving
   out to 0.7 m as the ball nears the centre line; a ball coming at the goal faster than
   0.2 m/s: to where its line crosses the goal; a slow ball in the defense area: clear it.
 
+A ball in our defense area is the goalie's: the field player nearest it waits at the area's edge
+(their field robots may not enter it; their navigation's obstacle).
+
 Scales: SSL Division B's field (9 x 6 m) to ours by L / 9, their robot radius (0.09 m) is our
-body's, ball speeds by our longest kick's starting speed / their 6 m/s pass; times stay seconds.
+body's; speeds (m/s) and times (s) are kept (scaled by our robots' or kicks' speeds, the ball-speed
+thresholds fall below the perception's velocity noise).  Possession's "near" is their 0.1 m past
+the far end of our kick zone (0.24 m from the robot's centre: where our robots hold the ball).
 *Simplified / ours* (see docs/teams.md): the pass generator's samples are each mate and four
 normal samples round it (0.4 m, the robots standing) without the gradient steps; the receiver
-generator rates a fixed 3 x 3 lattice in each zone instead of 5 + 20 random samples; robots
-travel at our top speed (no acceleration model); a threat's "passes to get possession" is not
-counted; the crease defenders' auto-chip, the goalie's chip-target search (it clears with the
-shared skill) and the receiver's one-touch kick are left out; the tactic assignment is a least
-total distance assignment per tier (theirs: path costs).
+generator rates a fixed 2 x 2 lattice in each zone instead of 5 + 20 random samples; robots
+travel at our top speed (no acceleration model) and the pass is our kick that stops at the
+receiver (the ball decelerating); a threat's "passes to get possession" is not counted; the
+crease defenders' auto-chip, the goalie's chip-target search (it clears at their goal centre)
+and the receiver's one-touch kick are left out; the tactic assignment is one least total distance
+assignment per play (theirs: path costs, tier by tier); the attacker's keep-away is a dribble (our
+shortest kick) at the best of 32 points round the ball instead of their gradient steps.
 """
 
 from __future__ import annotations
@@ -65,6 +74,7 @@ from soccermdp.domain.kicking import clamp_ball
 from soccermdp.domain.sim.types import (
     Annotation,
     BodySpec,
+    GamePhase,
     KickCandidate,
     Perception,
     RobotCommand,
@@ -702,6 +712,7 @@ class _Memory:
     attacker_since: float | None = None
     committed: Point | None = None
     prev_best: dict[int, Point] = field(default_factory=dict)
+    goalie_state: str = "block"
 
 
 class ThunderbotsBrain(TeamBrain):
@@ -719,6 +730,13 @@ class ThunderbotsBrain(TeamBrain):
         self.far = p.far_tolerance * self.s + reach
         self.lattice, self.zones = zone_lattice(self.field, p)
         self.mem = _Memory()
+
+    def think(self, perception: Perception) -> tuple[RobotCommand, Annotation]:
+        if perception.phase is not GamePhase.PLAYING:  # a stoppage ends the goalie's and attacker's states
+            self.mem.goalie_state = "block"
+            self.mem.attacker_since = None
+            self.mem.committed = None
+        return super().think(perception)
 
     def play(self, perception: Perception, ball: Point) -> tuple[RobotCommand, Annotation]:
         p, f, m = self.params, self.field, self.mem
@@ -766,7 +784,7 @@ class ThunderbotsBrain(TeamBrain):
                 edge = outside_area(f, b, inflate)
                 if edge != b:  # the ball in our defense area: the goalie's; wait at its edge
                     return face_ball_at(perception, self.body, edge, b), Annotation(
-                        "P", positioning_target=edge, mode="wait"
+                        "P", positioning_target=edge, mode="leave"
                     )
                 return self.attack(perception, world, attackers > 1)
             m.attacker_since = None
@@ -999,39 +1017,48 @@ class ThunderbotsBrain(TeamBrain):
         return [(q, h) for _, q, h in rated]
 
     def goalie_play(self, perception: Perception, b: Point) -> tuple[RobotCommand, Annotation]:
-        """``GoalieFSM``: panic to the ball's crossing, clear a slow ball in the defense area, else block."""
-        p, f = self.params, self.field
+        """``GoalieFSM``'s states: position to block; panic (a ball at the goal faster than 0.2 m/s:
+        to the point of its path nearest the goalie) until the ball no longer heads in; clear (their
+        pivot chip of a slow ball in the defense area, and the dead zone's retrieval when no
+        opponent is within twice the goalie's distance) until the ball leaves the grown area."""
+        p, f, m = self.params, self.field, self.mem
         v = perception.ball_velocity
         speed = math.hypot(v.x, v.y)
         area = own_penalty_area(f)
-        if speed > p.ball_speed_panic:
-            cross = goal_crossing(f, b, v, self.body.radius)
-            if cross is not None:  # to the ball's path, the point of it nearest the goalie
-                spot = closest_on_segment(perception.me.pose.point, b, cross)
-                return face_ball_at(perception, self.body, spot, b), Annotation(
-                    "G", positioning_target=spot, mode="panic"
-                )
         inflate = self.body.radius * p.obstacle_inflation
         inside = area.contains(b)
-        dead = not inside and b.x <= area.front + inflate and abs(b.y) <= area.half_width + inflate
+        grown = b.x <= area.front + inflate and abs(b.y) <= area.half_width + inflate
         slow = speed <= p.ball_speed_panic
-        if dead and slow:
-            enemy = min(
-                (r.pose.point.distance_to(b) for r in perception.opponents if not r.penalised),
-                default=math.inf,
+        cross = goal_crossing(f, b, v, self.body.radius) if not slow else None
+        chip = slow and inside  # shouldPivotChip
+        if m.goalie_state == "block":
+            evacuate = slow and grown and not inside  # shouldEvacuateCrease
+            if evacuate:
+                enemy = min(
+                    (r.pose.point.distance_to(b) for r in perception.opponents if not r.penalised),
+                    default=math.inf,
+                )
+                evacuate = enemy * p.safe_distance_multiplier > perception.me.pose.point.distance_to(b)
+            m.goalie_state = (
+                "clear" if evacuate else ("panic" if cross is not None else ("clear" if chip else "block"))
             )
-            dead = enemy * p.safe_distance_multiplier > perception.me.pose.point.distance_to(b)
-        if slow and (inside or dead):
+        elif m.goalie_state == "panic":
+            m.goalie_state = "clear" if chip else ("panic" if cross is not None else "block")
+        elif not grown:  # clear: on while the ball is in the grown area
+            m.goalie_state = "block"
+        if m.goalie_state == "panic" and cross is not None:
+            spot = closest_on_segment(perception.me.pose.point, b, cross)
+            return face_ball_at(perception, self.body, spot, b), Annotation(
+                "G", positioning_target=spot, mode="panic"
+            )
+        if m.goalie_state == "clear":
             target = Point(f.half_length, 0.0)
             d = min(max(target.distance_to(b), self.min_kick), self.max_kick)
             direction = math.atan2(target.y - b.y, target.x - b.x)
             cmd = approach_and_kick(perception, self.body, b, direction, d)
-            return cmd, Annotation(
-                "G",
-                chosen_kick=KickCandidate(ideal_target(b, direction, d), 0.0),
-                positioning_target=b,
-                mode="clear",
-            )
+            chosen = KickCandidate(ideal_target(b, direction, d), 0.0)
+            return cmd, Annotation("G", chosen_kick=chosen, positioning_target=b, mode="clear")
+        m.goalie_state = "block"
         spot = goalie_spot(f, b, self.s, self.body.radius, p)
         return face_ball_at(perception, self.body, spot, b), Annotation(
             "G", positioning_target=spot, mode="block"
