@@ -30,6 +30,7 @@ POOL = (
     "htwk",
     "wrighteagle",
     "dutchnao",
+    "thunderbots",
     "magma",
 )
 PRESETS = ("spl2009", "spl2020", "spl2023")
@@ -120,6 +121,7 @@ def test_pool_teams_play_each_other() -> None:
         ("htwk", "chaser"),
         ("wrighteagle", "chaser"),
         ("dutchnao", "chaser"),
+        ("thunderbots", "chaser"),
         ("magma", "chaser"),
     ):
         score, sink = play(home, away, "spl2009", seed=3, duration=10.0)

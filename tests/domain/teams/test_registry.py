@@ -38,7 +38,7 @@ POOL5 = ["rhoban", "spqr", "htwk", "wrighteagle"]
 #: The sixth held-out pool (docs/evaluation-plan.md, session 12).
 POOL6 = ["dutchnao"]
 #: The seventh held-out pool (docs/evaluation-plan.md, session 12).
-POOL7 = ["magma"]
+POOL7 = ["thunderbots", "magma"]
 OWN = [(1, Pose(-2.7, 0.0, 0.0)), (2, Pose(-0.4, 0.3, 0.2)), (3, Pose(-1.2, -1.0, 0.5))]
 OPP = [(1, Pose(2.7, 0.0, 3.1)), (2, Pose(0.9, -0.2, 3.0)), (3, Pose(1.5, 1.1, -3.0))]
 
