@@ -458,19 +458,20 @@ _TEAMS: tuple[TeamSpec, ...] = (
         " 2022 commit)",
         make_wrighteagle,
     ),
-    # the sixth held-out pool (docs/evaluation-plan.md, session 12)
+    # the sixth and seventh pools (held out in session 12, docs/evaluation-plan.md; development now)
     TeamSpec(
         "dutchnao",
-        "held-out pool 6: the Dutch Nao Team's 2012 soul: the nearest robot that sees the ball"
+        "development pool (held out in session 12, pool 6):"
+        " the Dutch Nao Team's 2012 soul: the nearest robot that sees the ball"
         " plays it, kicking 3:1 between the posts of the first goal its head sweep finds (clearing"
         " 1.1 rad aside when the keeper sees the ball), the others stop 0.4 m before the ball; the"
         " keeper stands and dives (Dutchnaoteam/Development, 2012 commit)",
         make_dutchnao,
     ),
-    # the seventh held-out pool (docs/evaluation-plan.md, session 12)
     TeamSpec(
         "thunderbots",
-        "held-out pool 7: UBC Thunderbots' STP AI (Small Size League): a possession tracker picks"
+        "development pool (held out in session 12, pool 7):"
+        " UBC Thunderbots' STP AI (Small Size League): a possession tracker picks"
         " offense (the attacker shoots into the widest open stretch of the goal, passes by their"
         " six-factor pass rating with a falling threshold, or keeps the ball away; the others at the"
         " best of eighteen receiving zones) or defense (crease defenders in the shot cones, pass"
@@ -479,7 +480,8 @@ _TEAMS: tuple[TeamSpec, ...] = (
     ),
     TeamSpec(
         "magma",
-        "held-out pool 7: magmaOffenburg's RoboCup 3D agent: the nearest to the ball (a penalty"
+        "development pool (held out in session 12, pool 7):"
+        " magmaOffenburg's RoboCup 3D agent: the nearest to the ball (a penalty"
         " when it is behind) kicks at the best point of 36 rays, through the goal within 9 m;"
         " the others take ten prioritised roles (ball acceptor, man-to-man markers, wing, guards"
         " on the goal-ball line) nearest first (magmaRelease, 2023 commit)",
