@@ -380,11 +380,12 @@ class MdpBrain(TeamBrain):
             )
             return act.command, _annotation("G", (), None, None, act.target, "guard", None)
         me = perception.me.number
-        seen = ball
+        anticipated = False
         if self.variant.anticipate:
             vel = perception.ball_velocity
             if math.hypot(vel.x, vel.y) > ANTICIPATE_SPEED:
                 ball = rest_point(self.field, ball, vel, self.preset.decision.ball_deceleration)
+                anticipated = True
         situation = situation_of(perception, self.preset, ball)
         if self.maker.model is None:
             v = self.variant
@@ -414,8 +415,8 @@ class MdpBrain(TeamBrain):
                 return moved
         top = ev.best_kick
         clear = (top.angle, top.distance)
-        if seen is not ball:  # the goalie plays the ball where it is, not where it will stop
-            b = clamp_ball(self.field, seen)
+        if anticipated:  # the goalie plays the ball where it is (on_field), not where it will stop
+            b = on_field
         act = keep_goal(
             perception, self.body, self.field, b, clear, self.max_kick, guard=guard.pose(self.field, b)
         )
